@@ -1,8 +1,10 @@
 #include "solver/arena.h"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <string>
+#include <unordered_map>
 
 #include "solver/move_enumerator.h"
 #include "solver/packed_table.h"
@@ -46,8 +48,6 @@ uint64_t Arena::bytes() const {
 }
 
 namespace {
-
-const std::vector<uint64_t> kNoWords;
 
 // Splits `a & b` into a and b, `a -> b & c` into a -> b and a -> c, and `!(a | b)` into
 // !a and !b, so that each piece prunes the move search as soon as its own slots are set.
@@ -111,6 +111,9 @@ public:
         sys_init_ = compile(spec, Part::SysInit);
         for (const auto& c : spec.part(Part::EnvGoals)) env_goal_f_.emplace_back(c.formula, n_);
         for (const auto& c : spec.part(Part::SysGoals)) sys_goal_f_.emplace_back(c.formula, n_);
+        collect_edge_goals(env_goal_f_, a_.env_goals);
+        collect_edge_goals(sys_goal_f_, a_.sys_goals);
+        memo_.on = edge_goals_.empty();
         slots_.assign(2 * size_t{n_}, 0);
         key_.assign(a_.codec.words(), 0);
         input_key_.assign(input_codec_.words(), 0);
@@ -178,34 +181,61 @@ private:
             a_.move_input.push_back(intern_input(slots_.data() + n_));
             a_.edge_begin.push_back(static_cast<uint32_t>(a_.edge_target.size()));
             const auto ys = sys_moves_.solutions(slots_.data());
-            for (uint32_t y = 0; y < ys.count; ++y) {
-                for (size_t k = 0; k < a_.sys_vars.size(); ++k) slots_[n_ + a_.sys_vars[k]] = ys[y][k];
-                add_edge(intern_state(slots_.data() + n_));
-            }
+            if (!add_memoized_edges(a_.move_input.back(), ys.id)) add_edges(ys);
         }
         ++explored_;
         check_limits();
     }
 
+    // The successors of one move: (input, reply) for each reply in ys.
+    void add_edges(const MoveEnumerator::Solutions& ys) {
+        const auto first = static_cast<uint32_t>(a_.edge_target.size());
+        for (uint32_t y = 0; y < ys.count; ++y) {
+            for (size_t k = 0; k < a_.sys_vars.size(); ++k) slots_[n_ + a_.sys_vars[k]] = ys[y][k];
+            add_edge(intern_state(slots_.data() + n_));
+        }
+        if (ys.id != 0 && memo_.on) remember(a_.move_input.back(), ys.id, first);
+    }
+
+    // The successor states of a move are a function of its input and its reply list: once
+    // interned, a repeated (input, reply list) pair is copied, not hashed again. Off when
+    // goals read next values (they are labelled edge by edge) or pairs seldom repeat.
+    bool add_memoized_edges(uint32_t input, uint32_t replies) {
+        if (replies == 0 || !memo_.on) return false;
+        ++memo_.lookups;
+        const auto it = memo_.index.find(memo_key(input, replies));
+        if (it == memo_.index.end()) {
+            if (memo_.lookups >= kMemoProbe && memo_.hits * 2 < memo_.lookups) memo_ = Memo{};
+            return false;
+        }
+        ++memo_.hits;
+        const auto [offset, count] = it->second;
+        a_.edge_target.insert(a_.edge_target.end(), memo_.targets.begin() + offset,
+                              memo_.targets.begin() + offset + count);
+        return true;
+    }
+
+    void remember(uint32_t input, uint32_t replies, uint32_t first_edge) {
+        const auto offset = static_cast<uint32_t>(memo_.targets.size());
+        const auto count = static_cast<uint32_t>(a_.edge_target.size() - first_edge);
+        memo_.targets.insert(memo_.targets.end(), a_.edge_target.begin() + first_edge, a_.edge_target.end());
+        memo_.index.emplace(memo_key(input, replies), std::pair{offset, count});
+    }
+
+    static uint64_t memo_key(uint32_t input, uint32_t replies) { return (uint64_t{input} << 32) | replies; }
+
     void add_edge(uint32_t target) {
         const auto e = static_cast<uint32_t>(a_.edge_target.size());
         a_.edge_target.push_back(target);
-        a_.edge_move.push_back(static_cast<uint32_t>(a_.move_state.size() - 1));
-        label(env_goal_f_, env_labels_, e);
-        label(sys_goal_f_, sys_labels_, e);
-    }
-
-    void label(const std::vector<CompiledFormula>& goals, std::vector<std::vector<uint64_t>>& bits, uint32_t e) {
-        if (bits.size() < goals.size()) bits.resize(goals.size());
-        for (size_t g = 0; g < goals.size(); ++g) {
-            if (e / 64 >= bits[g].size()) bits[g].push_back(0);
-            if (goals[g].eval(slots_.data())) bits[g][e / 64] |= uint64_t{1} << (e % 64);
-        }
+        for (auto& g : edge_goals_)
+            if (g.formula->eval(slots_.data())) g.edges.push_back(e);
     }
 
     void check_limits() {
         if ((explored_ & 0xfff) != 0) return;
-        const uint64_t bytes = a_.bytes() + states_.bytes() + env_moves_.cache_bytes() + sys_moves_.cache_bytes();
+        // edge_move is filled at the end: count it now.
+        const uint64_t bytes = a_.bytes() + a_.edge_target.size() * 4 + states_.bytes() + env_moves_.cache_bytes() + sys_moves_.cache_bytes() +
+                               memo_.bytes();
         if (bytes > limits_.max_memory_bytes)
             throw ResourceLimit("the arena needs " + std::to_string(bytes >> 20) + " MiB, beyond --max-memory " +
                                 std::to_string(limits_.max_memory_bytes >> 20) + " MiB, after " +
@@ -218,13 +248,6 @@ private:
             last_progress_ = now;
             limits_.progress(Progress{"arena", states_.size(), a_.edge_target.size(), 0});
         }
-    }
-
-    static Bitset to_bitset(const std::vector<uint64_t>& words, uint32_t size) {
-        Bitset b(size);
-        for (uint32_t e = 0; e < size; ++e)
-            if (e / 64 < words.size() && ((words[e / 64] >> (e % 64)) & 1U) != 0) b.set(e);
-        return b;
     }
 
     void finish() {
@@ -240,15 +263,14 @@ private:
         a_.rev_edge.resize(m);
         std::vector<uint32_t> fill(a_.rev_begin.begin(), a_.rev_begin.end() - 1);
         for (uint32_t e = 0; e < m; ++e) a_.rev_edge[fill[a_.edge_target[e]]++] = e;
-        // Goals: an empty list is one TRUE goal.
-        auto goals = [&](const std::vector<CompiledFormula>& f, const std::vector<std::vector<uint64_t>>& bits) {
-            std::vector<Bitset> out;
-            if (f.empty()) out.emplace_back(m, true);
-            for (size_t g = 0; g < f.size(); ++g) out.push_back(to_bitset(g < bits.size() ? bits[g] : kNoWords, m));
-            return out;
-        };
-        a_.env_goals = goals(env_goal_f_, env_labels_);
-        a_.sys_goals = goals(sys_goal_f_, sys_labels_);
+        a_.edge_move.reserve(m);
+        for (uint32_t mv = 0; mv < a_.num_moves(); ++mv)
+            a_.edge_move.insert(a_.edge_move.end(), a_.edge_begin[mv + 1] - a_.edge_begin[mv], mv);
+        // An empty goal list is one TRUE goal.
+        a_.env_goals.assign(std::max<size_t>(env_goal_f_.size(), 1), Bitset(m, env_goal_f_.empty()));
+        a_.sys_goals.assign(std::max<size_t>(sys_goal_f_.size(), 1), Bitset(m, sys_goal_f_.empty()));
+        for (const auto& g : edge_goals_)
+            for (const uint32_t e : g.edges) (*g.bits)[g.index].set(e);
         // Initial conditions over the reachable states.
         a_.initial = Bitset(n);
         for (const uint32_t s : a_.init_group_states) a_.initial.set(s);
@@ -259,7 +281,35 @@ private:
             a_.codec.unpack(states_.key(s), values.data());
             a_.env_init.assign(s, all_hold(env_init_, values.data()));
             a_.sys_init.assign(s, all_hold(sys_init_, values.data()));
+            label(env_goal_f_, a_.env_goals, s, values.data());
+            label(sys_goal_f_, a_.sys_goals, s, values.data());
         }
+    }
+
+    // A goal that reads only the current state labels all of that state's edges alike
+    // (evaluated once per state, here); one that reads next values was labelled per edge.
+    void label(const std::vector<CompiledFormula>& goals, std::vector<Bitset>& bits, uint32_t s,
+               const int32_t* values) const {
+        const uint32_t from = a_.edge_begin[a_.move_begin[s]];
+        const uint32_t to = a_.edge_begin[a_.move_begin[s + 1]];
+        for (size_t g = 0; g < goals.size(); ++g)
+            if (!reads_next(goals[g]) && goals[g].eval(values)) bits[g].set_range(from, to);
+    }
+
+    [[nodiscard]] bool reads_next(const CompiledFormula& f) const {
+        return !f.slots().empty() && f.slots().back() >= n_;  // slots() is sorted
+    }
+
+    // Goals that read next values, labelled edge by edge during the build.
+    struct EdgeGoal {
+        const CompiledFormula* formula;
+        std::vector<Bitset>* bits;
+        size_t index;
+        std::vector<uint32_t> edges;  // the edges where it holds
+    };
+    void collect_edge_goals(const std::vector<CompiledFormula>& goals, std::vector<Bitset>& bits) {
+        for (size_t g = 0; g < goals.size(); ++g)
+            if (reads_next(goals[g])) edge_goals_.push_back({&goals[g], &bits, g, {}});
     }
 
     static bool all_hold(const std::vector<CompiledFormula>& fs, const int32_t* values) {
@@ -279,7 +329,17 @@ private:
     MoveEnumerator env_moves_;
     MoveEnumerator sys_moves_;
     std::vector<CompiledFormula> env_init_, sys_init_, env_goal_f_, sys_goal_f_;
-    std::vector<std::vector<uint64_t>> env_labels_, sys_labels_;
+    std::vector<EdgeGoal> edge_goals_;
+    struct Memo {
+        bool on = false;
+        uint64_t lookups = 0;
+        uint64_t hits = 0;
+        std::unordered_map<uint64_t, std::pair<uint32_t, uint32_t>> index;  // -> (offset, count) in targets
+        std::vector<uint32_t> targets;
+        [[nodiscard]] uint64_t bytes() const { return targets.capacity() * 4 + index.size() * 32; }
+    };
+    static constexpr uint64_t kMemoProbe = 1U << 16;  // lookups before the hit rate is judged
+    Memo memo_;
     std::vector<int32_t> slots_, input_scratch_;
     std::vector<uint64_t> key_, input_key_;
     uint64_t explored_ = 0;

@@ -20,6 +20,21 @@ public:
     void set(uint32_t i) { words_[i >> 6] |= uint64_t{1} << (i & 63); }
     void reset(uint32_t i) { words_[i >> 6] &= ~(uint64_t{1} << (i & 63)); }
     void assign(uint32_t i, bool v) { v ? set(i) : reset(i); }
+    // Adds [begin, end).
+    void set_range(uint32_t begin, uint32_t end) {
+        if (begin >= end) return;
+        const uint32_t first = begin >> 6;
+        const uint32_t last = (end - 1) >> 6;
+        const uint64_t head = ~uint64_t{0} << (begin & 63);
+        const uint64_t tail = ~uint64_t{0} >> (63 - ((end - 1) & 63));
+        if (first == last) {
+            words_[first] |= head & tail;
+            return;
+        }
+        words_[first] |= head;
+        for (uint32_t k = first + 1; k < last; ++k) words_[k] = ~uint64_t{0};
+        words_[last] |= tail;
+    }
 
     [[nodiscard]] uint64_t count() const {
         uint64_t c = 0;

@@ -168,9 +168,10 @@ MoveEnumerator::Solutions MoveEnumerator::solutions(int32_t* slots) {
     if (it == cache_.end()) {
         const auto offset = static_cast<uint32_t>(pool_.size());
         const uint32_t count = specialise(slots) ? search(0, slots, pool_) : 0;
-        it = cache_.emplace(k, std::pair{offset, count}).first;
+        const auto id = static_cast<uint32_t>(cache_.size() + 1);
+        it = cache_.emplace(k, CacheEntry{offset, count, id}).first;
     }
-    return {pool_.data() + it->second.first, it->second.second, width};
+    return {pool_.data() + it->second.offset, it->second.count, width, it->second.id};
 }
 
 }  // namespace gr1x

@@ -34,13 +34,16 @@ public:
         const int32_t* data = nullptr;
         uint32_t count = 0;
         uint32_t width = 0;
+        // Nonzero when the list came from the cache: the same id, the same list (for this
+        // enumerator's lifetime).
+        uint32_t id = 0;
         [[nodiscard]] const int32_t* operator[](uint32_t k) const { return data + size_t{k} * width; }
     };
     // The solutions for the current values of the input slots in `slots`. Valid until the
     // next call. The assigned slots of `slots` are overwritten (scratch).
     Solutions solutions(int32_t* slots);
     [[nodiscard]] const std::vector<uint32_t>& assign() const { return assign_; }
-    [[nodiscard]] uint64_t cache_bytes() const { return pool_.size() * sizeof(int32_t) + cache_.size() * 32; }
+    [[nodiscard]] uint64_t cache_bytes() const { return pool_.size() * sizeof(int32_t) + cache_.size() * 40; }
 
 private:
     uint32_t search(uint32_t level, int32_t* slots, std::vector<int32_t>& out) const;
@@ -77,7 +80,12 @@ private:
     static constexpr uint64_t kProbe = 1U << 16;  // lookups before the hit rate is judged
     uint64_t lookups_ = 0;
     uint64_t hits_ = 0;
-    std::unordered_map<uint64_t, std::pair<uint32_t, uint32_t>> cache_;  // key -> (offset, count)
+    struct CacheEntry {
+        uint32_t offset;  // in pool_
+        uint32_t count;
+        uint32_t id;
+    };
+    std::unordered_map<uint64_t, CacheEntry> cache_;
     std::vector<int32_t> pool_;
     std::vector<int32_t> scratch_;
 };

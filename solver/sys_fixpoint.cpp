@@ -55,32 +55,41 @@ public:
     }
 
 private:
-    // mu Y. OR_i nu X. cox((J^s_j & Z') | Y' | (!J^e_i & X')); records ranks when asked.
+    // mu Y. OR_i nu X. cox((J^s_j & Z') | Y' | (!J^e_i & X')), Gauss-Seidel: each nu X
+    // reads the Y its predecessors in the round just grew (sound for a least fixpoint:
+    // every iterate stays below it, and a round that adds nothing is a fixpoint). A state
+    // first held by X_i in round r gets rank (r, i): every good edge of it leads to the
+    // goal, to a lower rank, or (avoiding J^e_i) to rank (r, i) again. Stops as soon as Y
+    // covers Z: what lies beyond can only matter outside Z.
     Bitset mu_y(const Bitset& z, uint32_t j, std::vector<uint32_t>* rank, std::vector<uint32_t>* cell) {
         const uint32_t n = a_.num_states();
         Bitset y(n);
         if (rank != nullptr) std::fill(rank->begin(), rank->end(), 0);
         for (uint32_t r = 1;; ++r) {
-            Bitset grown = y;
+            bool grew = false;
             for (uint32_t i = 0; i < env_goals_.size(); ++i) {
                 const Bitset x = nu_x(z, y, j, i);
+                if (x == y) continue;
                 if (rank != nullptr) {
                     x.for_each([&](uint32_t s) {
-                        if (!grown.test(s)) {
+                        if (!y.test(s)) {
                             (*rank)[s] = r;
                             (*cell)[s] = i;
                         }
                     });
                 }
-                grown |= x;
+                y = x;  // x contains y
+                grew = true;
+                if (z.subset_of(y)) return y;  // Z & Y can grow no further: the goal confirms Z
             }
-            if (grown == y) return y;
-            y = std::move(grown);
+            if (!grew) return y;
         }
     }
 
     // An edge is good when it reaches the goal into Z, lands in Y, or avoids J^e_i and
-    // lands in X. X starts full and loses states whose some move has no good edge.
+    // lands in X. X starts full and loses states whose some move has no good edge. States
+    // of Y stay (each of their moves has an edge into the goal or into Y, as Y is the union
+    // of earlier X's), so their moves are neither counted nor revisited.
     Bitset nu_x(const Bitset& z, const Bitset& y, uint32_t j, uint32_t i) {
         const Bitset& js = sys_goals_[j];
         const Bitset& je = env_goals_[i];
@@ -89,33 +98,33 @@ private:
         Bitset x(n, true);
         uint32_t head = 0;
         uint32_t tail = 0;
-        for (uint32_t m = 0; m < a_.num_moves(); ++m) {
-            uint32_t c = 0;
-            for (uint32_t e = a_.edge_begin[m]; e < a_.edge_begin[m + 1]; ++e) {
-                const uint32_t t = a_.edge_target[e];
-                c += static_cast<uint32_t>((js.test(e) && z.test(t)) || y.test(t) || !je.test(e));
-            }
-            count_[m] = c;
-            const uint32_t s = a_.move_state[m];
-            if (c == 0 && x.test(s)) {
-                x.reset(s);
-                queue_[tail++] = s;
+        for (uint32_t s = 0; s < n; ++s) {
+            if (y.test(s)) continue;
+            for (uint32_t m = a_.move_begin[s]; m < a_.move_begin[s + 1]; ++m) {
+                uint32_t c = 0;
+                for (uint32_t e = a_.edge_begin[m]; e < a_.edge_begin[m + 1]; ++e) {
+                    const uint32_t t = a_.edge_target[e];
+                    c += static_cast<uint32_t>((js.test(e) && z.test(t)) || y.test(t) || !je.test(e));
+                }
+                count_[m] = c;
+                if (c == 0 && x.test(s)) {
+                    x.reset(s);
+                    queue_[tail++] = s;
+                }
             }
         }
         while (head < tail) {
             const uint32_t t = queue_[head++];
-            if (y.test(t)) continue;  // edges into Y stay good
             const bool t_in_z = z.test(t);
             for (uint32_t k = a_.rev_begin[t]; k < a_.rev_begin[t + 1]; ++k) {
                 const uint32_t e = a_.rev_edge[k];
                 if ((js.test(e) && t_in_z) || je.test(e)) continue;  // not counted through X
                 const uint32_t m = a_.edge_move[e];
+                const uint32_t s = a_.move_state[m];
+                if (!x.test(s) || y.test(s)) continue;  // gone already, or held by Y
                 if (--count_[m] == 0) {
-                    const uint32_t s = a_.move_state[m];
-                    if (x.test(s)) {
-                        x.reset(s);
-                        queue_[tail++] = s;
-                    }
+                    x.reset(s);
+                    queue_[tail++] = s;
                 }
             }
         }

@@ -29,6 +29,28 @@ bool agrees(const CompiledFormula& f, uint32_t target, std::vector<int32_t> slot
     return true;
 }
 
+// Every pair of sets over {0..3}, each finite or co-finite: & and | against membership.
+TEST(ValueSet, AllShapesOfSmallSets) {
+    auto make = [](uint32_t mask, bool complement) {
+        ValueSet s;
+        s.complement = complement;
+        for (int32_t v = 0; v < 4; ++v)
+            if (((mask >> v) & 1U) != 0) s.values.push_back(v);
+        return s;
+    };
+    for (uint32_t ma = 0; ma < 16; ++ma)
+        for (uint32_t mb = 0; mb < 16; ++mb)
+            for (const bool ca : {false, true})
+                for (const bool cb : {false, true}) {
+                    const ValueSet a = make(ma, ca);
+                    const ValueSet b = make(mb, cb);
+                    for (int32_t x = -1; x < 6; ++x) {
+                        ASSERT_EQ((a & b).contains(x), a.contains(x) && b.contains(x));
+                        ASSERT_EQ((a | b).contains(x), a.contains(x) || b.contains(x));
+                    }
+                }
+}
+
 TEST(ValueSet, OperationsMatchSetSemantics) {
     const ValueSet a{false, {1, 3, 5}};
     const ValueSet not_b{true, {3, 4}};
