@@ -19,25 +19,31 @@ public:
         if (witnesses_)
             out.witness.assign(sys_goals, std::vector<std::vector<uint32_t>>(
                                               env_goals, std::vector<uint32_t>(n, EnvFixpoint::kNoMove)));
+        // Gauss-Seidel over the goals: each nu Y_j reads the Z its predecessors just grew
+        // (sound for a least fixpoint), and a state's level is the step (round, j) that
+        // added it, so that every edge a witness move allows leaves for a lower level or
+        // stays in the same nu Y_j.
         Bitset z(n);
-        for (uint32_t level = 1;; ++level) {
-            Bitset next = z;
+        uint32_t step = 0;
+        for (bool grew = true; grew;) {
+            grew = false;
             for (uint32_t j = 0; j < sys_goals; ++j) {
+                ++step;
                 std::vector<std::vector<uint32_t>> moves;
                 const Bitset y = nu_y(z, j, moves);
+                bool added = false;
                 y.for_each([&](uint32_t s) {
                     if (z.test(s)) return;
-                    if (out.level[s] == 0) {
-                        out.level[s] = level;
-                        out.prevented[s] = j;
-                    }
+                    added = true;
+                    out.level[s] = step;
+                    out.prevented[s] = j;
                     if (witnesses_)
                         for (uint32_t i = 0; i < env_goals; ++i) out.witness[j][i][s] = moves[i][s];
                 });
-                next |= y;
+                if (!added) continue;
+                z |= y;
+                grew = true;
             }
-            if (next == z) break;
-            z = std::move(next);
         }
         out.losing = std::move(z);
         return out;
