@@ -32,6 +32,7 @@ nlohmann::json spec_json(const Gr1Spec& spec) {
         for (const auto& c : spec.part(p)) {
             const auto& pr = c.provenance;
             list.push_back({{"formula", to_string(c.formula, spec.variables)},
+                            {"part", part_name(pr.part)},
                             {"origin", origin_name(pr.origin)},
                             {"file", pr.pos.file},
                             {"line", pr.pos.line},
@@ -42,26 +43,38 @@ nlohmann::json spec_json(const Gr1Spec& spec) {
         }
         parts[std::string(part_name(p))] = list;
     }
-    return {{"format", input_format_name(spec.format)},
+    return {{"source", spec.source},
+            {"format", input_format_name(spec.format)},
             {"init", init_semantics_name(spec.init)},
             {"variables", vars},
             {"parts", parts},
             {"warnings", spec.warnings}};
 }
 
+// "[user, line 4:1, #1]": the origin, where the conjunct was written (the file only when it is
+// not the spec itself, the column when known) and its index among its sentence's conjuncts.
+std::string provenance_tag(const Gr1Spec& spec, const Provenance& pr) {
+    std::string tag = "[" + std::string(origin_name(pr.origin));
+    if (pr.origin == Origin::Topology) tag += " of " + pr.region;
+    if (pr.pos.line > 0) {
+        tag += ", " + (pr.pos.file == spec.source ? std::string("line ") : pr.pos.file + ":") +
+               std::to_string(pr.pos.line);
+        if (pr.pos.column > 0) tag += ":" + std::to_string(pr.pos.column);
+    }
+    if (pr.origin == Origin::User) tag += ", #" + std::to_string(pr.index);
+    return tag + "]";
+}
+
 void print_text(const Gr1Spec& spec) {
-    std::cout << "format: " << input_format_name(spec.format) << ", initial semantics: "
-              << init_semantics_name(spec.init) << "\n\nvariables:\n";
+    std::cout << "source: " << spec.source << "\nformat: " << input_format_name(spec.format)
+              << ", initial semantics: " << init_semantics_name(spec.init) << "\n\nvariables:\n";
     for (const auto& v : spec.variables)
         std::cout << "  " << (v.player == Player::Env ? "env " : "sys ") << v.name << " : " << domain_text(v) << "\n";
     for (const Part p : kAllParts) {
         std::cout << "\n" << part_name(p) << " (" << spec.part(p).size() << "):\n";
         for (const auto& c : spec.part(p)) {
             const auto& pr = c.provenance;
-            std::cout << "  ";
-            if (pr.origin == Origin::Topology) std::cout << "[topology " << pr.region << "] ";
-            else if (pr.pos.line > 0) std::cout << "[line " << pr.pos.line << "] ";
-            std::cout << to_string(c.formula, spec.variables);
+            std::cout << "  " << provenance_tag(spec, pr) << " " << to_string(c.formula, spec.variables);
             if (pr.origin == Origin::User && !pr.sentence.empty()) std::cout << "    # " << pr.sentence;
             std::cout << "\n";
         }

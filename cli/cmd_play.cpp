@@ -139,8 +139,7 @@ Command add_play(CLI::App& app) {
         "refused with that sentence's file:line. Exit code 10 when realizable, 20 when unrealizable.");
     auto o = std::make_shared<PlayCli>();
     cmd->add_option("FILE", o->common.file, "specification: LTLMoP .spec, .structuredslugs or .slugsin")
-        ->required()
-        ->check(CLI::ExistingFile);
+        ->required();  // a missing file is an input error (exit 2), reported by the reader
     cmd->add_option("--init", o->common.init, "initial-condition semantics: all or env-all-sys-exists")
         ->check(CLI::IsMember({"all", "env-all-sys-exists"}));
     cmd->add_option("--script", o->script, "read the moves from this file, one a line ('#' comments), echoing them")

@@ -36,8 +36,7 @@ uint64_t parse_bytes(const std::string& text) {
 
 void add_common_options(CLI::App& cmd, CommonOptions& o, bool solving) {
     cmd.add_option("FILE", o.file, "specification: LTLMoP .spec, .structuredslugs or .slugsin")
-        ->required()
-        ->check(CLI::ExistingFile);
+        ->required();  // a missing file is an input error (exit 2), reported by the reader
     cmd.add_flag("--json", o.json, "machine-readable output on stdout");
     cmd.add_option("--init", o.init,
                    "initial-condition semantics: all (LTLMoP; every start allowed by both initial conditions must "

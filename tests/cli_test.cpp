@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
@@ -20,14 +21,137 @@ std::string example(const std::string& name) { return test::source_path("example
 std::string temp(const std::string& name) { return (std::filesystem::temp_directory_path() / name).string(); }
 
 TEST(Cli, VersionAndHelpWithExamples) {
-    EXPECT_EQ(gr1x("--version").exit_code, 0);
-    for (const char* cmd : {"parse", "export", "check", "explain", "synth", "counterstrategy", "verify"}) {
+    const auto version = gr1x("--version");
+    EXPECT_EQ(version.exit_code, 0);
+    EXPECT_EQ(version.output.rfind("gr1x ", 0), 0U) << version.output;
+    for (const char* cmd : {"parse", "export", "check", "explain", "synth", "counterstrategy", "verify", "play"}) {
         const auto r = gr1x(std::string(cmd) + " --help");
         EXPECT_EQ(r.exit_code, 0) << cmd;
         EXPECT_NE(r.output.find("Example: gr1x"), std::string::npos) << cmd;
     }
     EXPECT_EQ(gr1x("").exit_code, 1);
     EXPECT_EQ(gr1x("frobnicate").exit_code, 1);
+}
+
+// gr1x parse --json: the variables, the six parts, and every conjunct with its whole provenance.
+TEST(Cli, ParseJsonGivesEveryConjunctItsProvenance) {
+    const auto r = test::run_command(test::gr1x_binary() + " parse --json " + example("hallway_livelock.spec"), false);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto j = nlohmann::json::parse(r.output);
+    EXPECT_EQ(j["format"], "ltlmop");
+    EXPECT_EQ(j["init"], "all");
+    EXPECT_EQ(j["source"], example("hallway_livelock.spec"));
+    ASSERT_EQ(j["variables"].size(), 3U);
+    EXPECT_EQ(j["variables"][0], (nlohmann::json{{"name", "crowd"}, {"player", "env"}, {"domain", "boolean"}}));
+    EXPECT_EQ(j["variables"][1], (nlohmann::json{{"name", "horn"}, {"player", "sys"}, {"domain", "boolean"}}));
+    EXPECT_EQ(j["variables"][2]["domain"], "{dock, hall_west, door, hall_east, lab}");
+    const std::map<std::string, size_t> sizes = {{"env_init", 1},  {"sys_init", 2},  {"env_trans", 0},
+                                                 {"sys_trans", 7}, {"env_goals", 0}, {"sys_goals", 2}};
+    ASSERT_EQ(j["parts"].size(), sizes.size());
+    for (const auto& [part, n] : sizes) {
+        ASSERT_EQ(j["parts"][part].size(), n) << part;
+        for (const auto& c : j["parts"][part]) EXPECT_EQ(c["part"], part);
+    }
+    const auto& horn = j["parts"]["sys_init"][1];
+    EXPECT_EQ(horn["formula"], "!horn");
+    EXPECT_EQ(horn["origin"], "user");
+    EXPECT_EQ(horn["file"], example("hallway_livelock.spec"));
+    EXPECT_EQ(horn["line"], 4);
+    EXPECT_EQ(horn["column"], 1);
+    EXPECT_EQ(horn["sentence"], "Robot starts in dock with false");
+    EXPECT_EQ(horn["index"], 1);
+    const auto& topology = j["parts"]["sys_trans"][2];
+    EXPECT_EQ(topology["origin"], "topology");
+    EXPECT_EQ(topology["region"], "dock");
+    EXPECT_EQ(topology["formula"], "region = dock -> region' = dock | region' = hall_west");
+    EXPECT_EQ(std::filesystem::path(topology["file"].get<std::string>()).filename(), "hallway.regions");
+    EXPECT_EQ(topology["line"], 31);
+}
+
+TEST(Cli, ParseTextShowsPartsAndProvenance) {
+    const auto r = test::run_command(test::gr1x_binary() + " parse " + example("hallway_livelock.spec"), false);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(
+        r.output.rfind("source: " + example("hallway_livelock.spec") + "\nformat: ltlmop, initial semantics: all\n", 0),
+        0U)
+        << r.output;
+    EXPECT_NE(r.output.find("variables:\n  env crowd : boolean\n  sys horn : boolean\n"
+                            "  sys region : {dock, hall_west, door, hall_east, lab}\n"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("sys_init (2):\n"
+                            "  [user, line 4:1, #0] region = dock    # Robot starts in dock with false\n"
+                            "  [user, line 4:1, #1] !horn    # Robot starts in dock with false\n"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("hallway.regions:31] region = dock -> region' = dock | region' = hall_west\n"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("  [topology of dock, "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("env_trans (0):\n"), std::string::npos) << r.output;
+
+    const std::string slugs = temp("gr1x_cli_parse.structuredslugs");
+    std::ofstream(slugs) << "[INPUT]\na\n[OUTPUT]\nb\nx:0...3\n[SYS_TRANS]\n# a comment\nb' -> a\n";
+    const auto s = test::run_command(test::gr1x_binary() + " parse " + slugs, false);
+    ASSERT_EQ(s.exit_code, 0) << s.output;
+    EXPECT_NE(s.output.find("format: structuredslugs, initial semantics: env-all-sys-exists\n"), std::string::npos);
+    EXPECT_NE(s.output.find("  sys x : 0...3\n"), std::string::npos) << s.output;
+    EXPECT_NE(s.output.find("sys_trans (1):\n  [user, line 8:1, #0] b' -> a    # b' -> a\n"), std::string::npos)
+        << s.output;
+}
+
+// gr1x export: both slugs formats, on stdout or into a file; LTLMoP input says that slugs needs
+// --sysInitRoboticsSemantics, and gr1x reads the exported file back with the same verdict.
+TEST(Cli, ExportWritesBothSlugsFormats) {
+    const std::string spec = example("hallway_livelock.spec");
+    const auto st = test::run_command(test::gr1x_binary() + " export " + spec + " --to structuredslugs", false);
+    ASSERT_EQ(st.exit_code, 0) << st.output;
+    EXPECT_EQ(st.output.rfind("# Run slugs with --sysInitRoboticsSemantics", 0), 0U) << st.output;
+    EXPECT_NE(st.output.find("[INPUT]\ncrowd\n[OUTPUT]\nhorn\n"
+                             "# region: 0 = dock, 1 = hall_west, 2 = door, 3 = hall_east, 4 = lab\nregion:0...4\n"),
+              std::string::npos)
+        << st.output;
+    EXPECT_NE(st.output.find("[SYS_LIVENESS]\n# " + spec + ":9:1: Visit lab\nregion = 4\n"), std::string::npos)
+        << st.output;
+
+    const std::string out = temp("gr1x_cli_export.slugsin");
+    std::filesystem::remove(out);
+    const auto sl = gr1x("export " + spec + " --to slugsin -o " + out);
+    ASSERT_EQ(sl.exit_code, 0) << sl.output;
+    EXPECT_EQ(sl.output, "");
+    const std::string text = test::read_text(out);
+    EXPECT_EQ(text.rfind("# Run slugs with --sysInitRoboticsSemantics", 0), 0U) << text;
+    EXPECT_NE(text.find("[OUTPUT]\nhorn\n# region: 0 = dock, 1 = hall_west, 2 = door, 3 = hall_east, 4 = lab\n"
+                        "region@0.0.4\nregion@1\nregion@2\n"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("[SYS_INIT]\n"), std::string::npos);
+    EXPECT_EQ(gr1x("check -q " + out).exit_code, 20);
+    const auto back = test::run_command(test::gr1x_binary() + " parse " + out, false);
+    EXPECT_NE(back.output.find("format: slugsin, initial semantics: all\n"), std::string::npos) << back.output;
+
+    // slugs input keeps slugs' default semantics: no note.
+    const std::string slugs = temp("gr1x_cli_export.structuredslugs");
+    std::ofstream(slugs) << "[INPUT]\na\n[OUTPUT]\nb\n[SYS_TRANS]\nb' -> a\n";
+    const auto plain = test::run_command(test::gr1x_binary() + " export " + slugs + " --to slugsin", false);
+    ASSERT_EQ(plain.exit_code, 0) << plain.output;
+    EXPECT_EQ(plain.output.find("sysInitRoboticsSemantics"), std::string::npos) << plain.output;
+    EXPECT_NE(plain.output.find("[SYS_TRANS]\n| ! b' a\n"), std::string::npos) << plain.output;
+
+    EXPECT_EQ(gr1x("export " + spec + " --to smv").exit_code, 1);
+    EXPECT_EQ(gr1x("export " + spec).exit_code, 1);  // --to is required
+}
+
+TEST(Cli, ParseAndExportRejectBadInputWithExit2) {
+    const std::string bad = test::source_path("tests/data/ltlmop/malformed/unknown_proposition.spec");
+    for (const std::string args : {"parse ", "parse --json ", "export --to slugsin "}) {
+        const auto r = gr1x(args + bad);
+        EXPECT_EQ(r.exit_code, 2) << args << r.output;
+        EXPECT_NE(r.output.find(bad + ":2:7: error: unknown proposition 'porhc'"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("did you mean 'porch'?"), std::string::npos) << r.output;
+    }
+    const std::string empty = test::source_path("tests/data/slugs/malformed/empty.structuredslugs");
+    EXPECT_EQ(gr1x("parse " + empty).exit_code, 2);
 }
 
 // The JSON of --minimize-method quickxplain and --all-cores agrees with itself: the
@@ -74,7 +198,18 @@ TEST(Cli, BadInputNamesFileAndLineWithExitCode2) {
     const auto r = gr1x("check " + bad);
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.output.find(bad + ":6"), std::string::npos) << r.output;
-    EXPECT_EQ(gr1x("check /nonexistent/file.spec").exit_code, 1);  // CLI11: not an existing file
+    for (const std::string missing : {"/nonexistent/file.spec", "/nonexistent/file.structuredslugs",
+                                      "/nonexistent/file.slugsin"}) {
+        const auto m = gr1x("check " + missing);
+        EXPECT_EQ(m.exit_code, 2) << missing;
+        EXPECT_NE(m.output.find(missing + ": error: cannot read '" + missing + "': no such file"), std::string::npos)
+            << m.output;
+    }
+    const std::string dir = temp("gr1x_cli_dir.structuredslugs");
+    std::filesystem::create_directories(dir);
+    const auto d = gr1x("parse " + dir);
+    EXPECT_EQ(d.exit_code, 2);
+    EXPECT_NE(d.output.find("it is a directory"), std::string::npos) << d.output;
 }
 
 TEST(Cli, ResourceLimitExitCode3) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "spec/gr1_spec.h"
+
 namespace gr1x {
 namespace {
 
@@ -53,6 +55,63 @@ TEST(Formula, Evaluates) {
     EXPECT_TRUE(evaluate(f, val(5, 4)));
     EXPECT_FALSE(evaluate(f, val(5, 5)));
     EXPECT_TRUE(evaluate(Formula::exclusive_or(a(), b()), [](VarRef r) { return r.var == 0 ? 1 : 0; }));
+}
+
+// ---- validate(): the GR(1) shape of a specification ----------------------------------
+
+Gr1Spec spec_with(Part part, Formula f) {
+    Gr1Spec s;
+    for (auto& v : vars()) s.add_variable(std::move(v));
+    Provenance p{part, Origin::User, SourcePos{"v.spec", 4, 9}, "the sentence", 0, {}};
+    s.part(part).push_back(Conjunct{std::move(f), std::move(p)});
+    return s;
+}
+
+// The message of validate()'s error, "" when it accepts; the position must be the conjunct's.
+std::string rejection(const Gr1Spec& s, bool goals_may_use_next = false) {
+    try {
+        validate(s, goals_may_use_next);
+    } catch (const SourceError& e) {
+        EXPECT_EQ(e.pos().file, "v.spec");
+        EXPECT_EQ(e.pos().line, 4u);
+        EXPECT_EQ(e.pos().column, 9u);
+        return e.message();
+    }
+    return "";
+}
+
+TEST(Validate, NoNextInInitialConditions) {
+    EXPECT_EQ(rejection(spec_with(Part::SysInit, b(true))),
+              "'next' (a primed variable) is not allowed in sys_init: 'the sentence'");
+    EXPECT_EQ(rejection(spec_with(Part::EnvInit, a(true))),
+              "'next' (a primed variable) is not allowed in env_init: 'the sentence'");
+    EXPECT_EQ(rejection(spec_with(Part::SysInit, a() & b())), "");
+}
+
+TEST(Validate, NoNextInGoalsUnlessTheFormatAllowsIt) {
+    EXPECT_EQ(rejection(spec_with(Part::SysGoals, a(true))),
+              "'next' is not allowed in a goal in sys_goals: 'the sentence'");
+    EXPECT_EQ(rejection(spec_with(Part::EnvGoals, Formula::equals({3, true}, 1))),
+              "'next' is not allowed in a goal in env_goals: 'the sentence'");
+    EXPECT_EQ(rejection(spec_with(Part::SysGoals, a(true)), true), "");  // slugs: goals over transitions
+    EXPECT_EQ(rejection(spec_with(Part::SysGoals, a() | Formula::equals({3, false}, 2))), "");
+}
+
+TEST(Validate, NoSystemVariableUnderNextInEnvironmentSafety) {
+    EXPECT_EQ(rejection(spec_with(Part::EnvTrans, Formula::implies(a(), b(true)))),
+              "the environment's safety may not constrain the robot's next value 'b' in env_trans: 'the sentence'");
+    EXPECT_EQ(rejection(spec_with(Part::EnvTrans, Formula::implies(b(), a(true)))), "");  // current sys is fine
+    EXPECT_EQ(rejection(spec_with(Part::SysTrans, Formula::implies(a(true), Formula::equals({3, true}, 0)))), "");
+}
+
+TEST(Validate, EnvironmentInitMayNotMentionTheRobot) {
+    EXPECT_EQ(rejection(spec_with(Part::EnvInit, a() & Formula::equals({3, false}, 0))),
+              "the environment's initial condition may not mention the robot's 'region' in env_init: 'the sentence'");
+}
+
+TEST(Validate, NoUnknownNames) {
+    EXPECT_EQ(rejection(spec_with(Part::SysTrans, Formula::atom({9, true}))),
+              "unknown variable index in sys_trans: 'the sentence'");
 }
 
 }  // namespace

@@ -139,6 +139,19 @@ TEST(LtlmopSpecFile, DefaultsWithoutCompileOptions) {
     EXPECT_FALSE(f.has_region_mapping);
 }
 
+TEST(LtlmopSpecFile, OtherHeadersAreIgnored) {  // CurrentConfigName, and keys of older files (Taxi.spec)
+    const SpecFile f = parse_spec_file(
+        "=== SETTINGS ===\nCurrentConfigName:\nBasic Simulation\ncurrentExperimentName:\ntaxi\nSensors:\n"
+        "RedLight,1\nRegionFile:\nm.regions\n=== SPECIFICATION ===\nSpec:\nVisit porch\n",
+        "s");
+    ASSERT_EQ(f.sensors.size(), 1u);
+    EXPECT_EQ(f.sensors[0].name, "RedLight");
+    EXPECT_TRUE(f.sensors[0].enabled);
+    EXPECT_EQ(region_file_path(f), "m.regions");
+    ASSERT_EQ(f.spec.size(), 1u);
+    EXPECT_EQ(f.spec[0].file_line, 12u);
+}
+
 TEST(LtlmopSpecFile, LineNumbersOfTheSharedCounterExample) {
     GR1X_REQUIRE_SHARED();
     const std::string path = test::shared_path("examples/ltlmop/unsynth/unsynth_counter.spec");

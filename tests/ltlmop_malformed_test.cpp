@@ -67,6 +67,15 @@ const Case kCases[] = {
      1},
     {"declared_twice.spec", "declared_twice.spec", "proposition 'radio' is declared twice", 19, 1},
     {"region_and_sensor.spec", "region_and_sensor.spec", "'porch' is both a region and a sensor", 19, 1},
+    {"locative_region_in_mapping.spec", "locative_region_in_mapping.spec",
+     "locative region 'near$porch$50' in RegionMapping is not supported yet", 30, 1},
+    {"shared_piece.spec", "shared_piece.spec",
+     "regions 'hall' and 'kitchen' share the piece p3 (they overlap); that is not supported yet", 28, 1},
+    {"mapping_unknown_region.spec", "mapping_unknown_region.spec",
+     "RegionMapping names 'cellar', which is not a region of", 30, 1},
+    {"mapping_missing_region.spec", "mapping_missing_region.spec", "region 'kitchen' has no RegionMapping entry", 26,
+     1},
+    {"mapping_lists_twice.spec", "mapping_lists_twice.spec", "RegionMapping lists 'porch' twice", 29, 1},
     {"bad_json.spec", "bad_json.regions", "not valid JSON", 71, 0},
     {"unknown_transition_region.spec", "unknown_transition_region.regions", "unknown region 'kitchn' in Transitions",
      201, 6},
@@ -115,7 +124,7 @@ TEST(LtlmopMalformedCorpus, EveryFileIsListed) {
     }
     for (const auto& entry : std::filesystem::directory_iterator(dir()))
         EXPECT_EQ(listed.count(entry.path().filename().string()), 1u) << entry.path();
-    EXPECT_GE(std::size(kCases), 20u);
+    EXPECT_GE(std::size(kCases), 30u);  // issue 2: at least 30 malformed inputs
 }
 
 TEST(LtlmopMalformedCorpus, HintsNameTheNearestPropositionAndTheLaterDefinition) {
@@ -131,6 +140,19 @@ TEST(LtlmopMalformedCorpus, HintsNameTheNearestPropositionAndTheLaterDefinition)
         FAIL();
     } catch (const SourceError& e) {
         EXPECT_NE(e.hint().find("it is defined on line 2"), std::string::npos) << e.what();
+    }
+    try {  // a sentence in no known form names its first word and lists every form
+        (void)ltlmop::read_ltlmop(dir() + "/unknown_form.spec");
+        FAIL();
+    } catch (const SourceError& e) {
+        EXPECT_NE(e.message().find("(it starts with 'Please')"), std::string::npos) << e.what();
+        for (const char* form : {"'Env starts with ...'", "'Robot starts in <region> with ...'",
+                                 "'Always/Do/Sense ...'", "'Visit/Go to/Infinitely often ...'",
+                                 "'Go to <region> and stay there'", "'If <condition> then <requirement>'",
+                                 "'<requirement> unless <condition>'", "'<requirement> if and only if <condition>'",
+                                 "'Group <name> is a, b, c'", "'<p> is set on <event> and reset on <event>'",
+                                 "'<p> is toggled when <event>'", "'After each time <condition>, visit <goal>'"})
+            EXPECT_NE(e.hint().find(form), std::string::npos) << form << ": " << e.what();
     }
     try {
         (void)ltlmop::read_ltlmop(dir() + "/missing_region_file.spec");

@@ -143,9 +143,41 @@ TEST(LtlmopSentences, GoToAndStayThere) {
     }
 }
 
+TEST(LtlmopSentences, StayThereIsTheSameUnderEitherRegionEncoding) {  // LTLMoP: bit form only (divergence)
+    for (const char* encoding : {"True", "False"}) {
+        SCOPED_TRACE(encoding);
+        std::string settings = kSettings;
+        settings.replace(settings.find("decompose: False"), 16,
+                         std::string("decompose: False\nuse_region_bit_encoding: ") + encoding);
+        const Gr1Spec s = ltlmop::parse_ltlmop(settings + "Go to kitchen and stay there\n", "mem/test.spec", house);
+        EXPECT_EQ(user(s, Part::SysGoals), V{"region = kitchen"});
+        EXPECT_EQ(user(s, Part::SysTrans), V{"region = kitchen -> region' = region"});
+        EXPECT_EQ(s.variable_names(), (V{"fire", "person", "radio", "pick_up", "carrying", "region"}));
+    }
+}
+
 TEST(LtlmopSentences, TrailingPeriodAndInlineCommentAreIgnored) {  // LTLMoP fails on both (divergence)
     expect_only("Visit porch.", Part::SysGoals, {"region = porch"});
     expect_only("Visit porch # the front door", Part::SysGoals, {"region = porch"});
+}
+
+TEST(LtlmopSentences, CommasAreSpaces) {  // docs/LTLMOP.md 2.1, step 4
+    expect_only("If you are sensing fire, then do radio", Part::SysTrans, {"fire' -> radio'"});
+    expect_only("Always not radio, or pick_up", Part::SysTrans, {"!radio' | pick_up'"});
+}
+
+TEST(LtlmopSentences, TrueAndFalseInsideAFormulaAreConstants) {  // LTLMoP sets every sensor (divergence)
+    expect_only("Env starts with fire or false", Part::EnvInit, {"fire"});
+    expect_only("Always true", Part::SysTrans, {"TRUE"});
+}
+
+TEST(LtlmopSentences, EnvStartsWithFalseWithoutEnabledSensorsGivesNothing) {
+    std::string settings = kSettings;
+    settings.replace(settings.find("fire, 1\nperson, 1"), 17, "fire, 0\nperson, 0");
+    const Gr1Spec s = ltlmop::parse_ltlmop(settings + "Env starts with false\nVisit porch\n", "mem/test.spec", house);
+    EXPECT_TRUE(s.part(Part::EnvInit).empty());
+    EXPECT_EQ(user(s, Part::SysGoals), V{"region = porch"});
+    EXPECT_EQ(s.part(Part::SysGoals).at(0).provenance.pos.line, 2u);
 }
 
 TEST(LtlmopSentences, KeywordsIgnoreCase) {
@@ -401,6 +433,27 @@ TEST(LtlmopQuantifiers, RobotStartsInAnyGroup) {
                 {"region = porch | region = garden"});
 }
 
+TEST(LtlmopQuantifiers, RobotStartsInAllGroupIsTheConjunction) {
+    expect_only("Group docks is porch, garden\nRobot starts in all docks", Part::SysInit,
+                {"region = porch & region = garden"});
+}
+
+TEST(LtlmopQuantifiers, InsideSetResetAndToggleEvents) {
+    expect_only("Group hazards is fire, person\ncarrying is set on any hazards and reset on radio", Part::SysTrans,
+                {"(fire' | person') & !radio -> carrying'", "radio -> !carrying'", "carrying & !radio -> carrying'",
+                 "!carrying & !(fire' | person') -> !carrying'"});
+    expect_only("Group hazards is fire, person\ncarrying is toggled when all hazards", Part::SysTrans,
+                {"carrying & fire & person -> !carrying'", "!carrying & fire & person -> carrying'",
+                 "carrying & !(fire & person) -> carrying'", "!carrying & !(fire & person) -> !carrying'"});
+}
+
+TEST(LtlmopQuantifiers, AnyAtLeastOnceUsesOneMemory) {  // LTLMoP does not implement it (divergence)
+    const Gr1Spec s = translate("Group rooms is porch, hall\nif fire then visit any rooms at least once");
+    EXPECT_EQ(user(s, Part::SysTrans),
+              V{"m_porch_or_hall_fire' <-> m_porch_or_hall_fire | region' = porch | region' = hall"});
+    EXPECT_EQ(user(s, Part::SysGoals), V{"fire -> m_porch_or_hall_fire"});
+}
+
 TEST(LtlmopQuantifiers, EmptyMembersAreDropped) {
     expect_only("Group rooms is empty\nVisit all rooms", Part::SysGoals, {});
     expect_only("Group rooms is porch, empty\nVisit all rooms", Part::SysGoals, {"region = porch"});
@@ -453,6 +506,28 @@ TEST(LtlmopSentenceErrors, MacroShapes) {
                  "expected the sentence to end after 'stay there'", 1, 57);
     expect_error("Go to porch and stay there if and only if you are sensing fire",
                  "cannot be used with 'if and only if'", 1, 1);
+}
+
+// LTLMoP's error numbers of docs/LTLMOP.md 2.7, one sentence each, at the offending word.
+TEST(LtlmopSentenceErrors, UnknownPropositionsInEveryPosition) {
+    expect_error("Env starts with smoke", "unknown proposition 'smoke'", 1, 17);                        // 1
+    expect_error("Robot starts with smoke", "unknown proposition 'smoke'", 1, 19);                      // 1
+    expect_error("Always smoke", "unknown proposition 'smoke'", 1, 8);                                  // 2
+    expect_error("Infinitely often smoke", "unknown proposition 'smoke'", 1, 18);                       // 4
+    expect_error("If you are sensing smoke then do radio", "unknown proposition 'smoke'", 1, 20);       // 8
+    expect_error("carrying is set on smoke and reset on radio", "unknown proposition 'smoke'", 1, 20);  // 9
+    expect_error("carrying is set on radio and reset on smoke", "unknown proposition 'smoke'", 1, 39);  // 10
+    expect_error("carrying is toggled when smoke", "unknown proposition 'smoke'", 1, 26);
+    expect_error("smoke is set on radio and reset on fire", "unknown proposition 'smoke'", 1, 1);
+}
+
+TEST(LtlmopSentenceErrors, GoalsOfTheEnvironmentWhereTheRobotsAreNeeded) {  // 14 / 15
+    expect_error("After each time radio, infinitely often sense person",
+                 "'person' is a sensor, but 'After each time' needs a goal of the robot", 1, 47);
+    expect_error("If fire then infinitely often sense person at least once",
+                 "'person' is a sensor, but 'at least once' needs a goal of the robot", 1, 37);
+    expect_error("If fire then radio", "cannot tell what kind of requirement 'radio' is", 1, 14);  // 13
+    expect_error("Visit porch unless", "expected a condition next to 'unless'", 1, 13);            // 6
 }
 
 TEST(LtlmopSentenceErrors, EmptyParts) {

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "spec/load.h"
+#include "spec/ltlmop/ltlmop_reader.h"
 #include "spec/slugs/slugsin_reader.h"
 #include "spec/slugs/structured_reader.h"
 #include "spec/slugs/writer.h"
@@ -348,6 +349,61 @@ TEST(SlugsWriter, ExportedFilesLoadByExtension) {
     expect_same_parts(spec, a, Check::Semantic);
     expect_same_parts(spec, b, Check::Structural);
     std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace gr1x::slugs
+
+namespace gr1x::slugs {
+namespace {
+
+// LTLMoP input exported and read back: the same variables (the location becomes an integer over
+// its regions), the same conjuncts part by part (the topology included), and the `all` initial
+// semantics, which the exported file's first line carries.
+void expect_ltlmop_round_trip(const std::string& path) {
+    SCOPED_TRACE(path);
+    const Gr1Spec spec = ltlmop::read_ltlmop(path);
+    ASSERT_EQ(spec.init, InitSemantics::All);
+    const Gr1Spec structured = parse_structuredslugs(write_structuredslugs(spec), "back.structuredslugs");
+    EXPECT_EQ(structured.init, InitSemantics::All);
+    expect_same_variables(spec, structured);
+    expect_same_parts(spec, structured, Check::Structural);
+    const Gr1Spec prefix = parse_slugsin(write_slugsin(spec), "back.slugsin");
+    EXPECT_EQ(prefix.init, InitSemantics::All);
+    expect_same_variables(spec, prefix);
+    expect_same_parts(spec, prefix, Check::Semantic);
+}
+
+TEST(SlugsWriter, BundledLtlmopExamplesRoundTrip) {
+    size_t seen = 0;
+    for (const auto& e : std::filesystem::directory_iterator(test::source_path("examples/hallway")))
+        if (e.path().extension() == ".spec") {
+            expect_ltlmop_round_trip(e.path().string());
+            ++seen;
+        }
+    EXPECT_GE(seen, 3u);
+}
+
+TEST(SlugsWriter, SharedLtlmopExamplesRoundTrip) {
+    GR1X_REQUIRE_SHARED();
+    size_t seen = 0;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(test::shared_path("examples")))
+        if (e.path().extension() == ".spec") {
+            expect_ltlmop_round_trip(e.path().string());
+            ++seen;
+        }
+    EXPECT_GE(seen, 17u);
+}
+
+TEST(SlugsWriter, OnlyTheFirstLineCarriesTheRoboticsSemantics) {
+    const std::string body = "[INPUT]\na\n[OUTPUT]\nb\n[SYS_TRANS]\nb' -> a\n";
+    const std::string marker = "# Run slugs with --sysInitRoboticsSemantics\n";
+    EXPECT_EQ(parse_structuredslugs(marker + body, "m.structuredslugs").init, InitSemantics::All);
+    EXPECT_EQ(parse_structuredslugs("# x\n" + marker + body, "m.structuredslugs").init, InitSemantics::EnvAllSysExists);
+    EXPECT_EQ(parse_structuredslugs(body, "m.structuredslugs").init, InitSemantics::EnvAllSysExists);
+    const std::string prefix = "[INPUT]\na\n[OUTPUT]\nb\n[SYS_TRANS]\n| ! b' a\n";
+    EXPECT_EQ(parse_slugsin(marker + prefix, "m.slugsin").init, InitSemantics::All);
+    EXPECT_EQ(parse_slugsin(prefix, "m.slugsin").init, InitSemantics::EnvAllSysExists);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "spec/ltlmop/text_util.h"
 #include "spec/ltlmop/topology.h"
 #include "spec/ltlmop/vocabulary.h"
+#include "spec/text_file.h"
 
 namespace gr1x::ltlmop {
 

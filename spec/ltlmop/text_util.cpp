@@ -3,9 +3,6 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace gr1x::ltlmop {
 
@@ -80,17 +77,4 @@ std::string printable(std::string_view s, size_t max) {
     if (s.size() > max) out += "...";
     return out;
 }
-
-std::string read_text_file(const std::string& path, const SourcePos& pos) {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw SourceError(pos, "cannot read '" + path + "': no such file");
-    if (std::filesystem::is_directory(path, ec))
-        throw SourceError(pos, "cannot read '" + path + "': it is a directory");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw SourceError(pos, "cannot read '" + path + "'");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 }  // namespace gr1x::ltlmop

@@ -28,7 +28,5 @@ struct Field {
 // The text shown for an offending word: printable ASCII as is, other bytes as \xNN,
 // cut to `max` characters.
 [[nodiscard]] std::string printable(std::string_view s, size_t max = 40);
-// The whole file; throws SourceError at `pos` (message "cannot read ...") when it cannot be read.
-[[nodiscard]] std::string read_text_file(const std::string& path, const SourcePos& pos);
 
 }  // namespace gr1x::ltlmop

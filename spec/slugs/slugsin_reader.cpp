@@ -7,6 +7,7 @@
 #include "spec/slugs/prefix_parser.h"
 #include "spec/slugs/slugsin_variables.h"
 #include "spec/slugs/source_lines.h"
+#include "spec/text_file.h"
 
 namespace gr1x::slugs {
 
@@ -44,7 +45,7 @@ public:
     SlugsinReader(std::string_view text, const std::string& filename)
         : filename_(filename), lines_(split_sections(text, filename, HeaderStyle::Slugsin)) {
         spec_.format = InputFormat::Slugsin;
-        spec_.init = InitSemantics::EnvAllSysExists;
+        spec_.init = initial_semantics(text);
         spec_.source = filename;
         spec_.variables = read_slugsin_variables(lines_, filename);
     }
@@ -105,6 +106,6 @@ Gr1Spec parse_slugsin(std::string_view text, const std::string& filename) {
     return SlugsinReader(text, filename).run();
 }
 
-Gr1Spec read_slugsin(const std::string& path) { return parse_slugsin(read_file(path), path); }
+Gr1Spec read_slugsin(const std::string& path) { return parse_slugsin(read_text_file(path, SourcePos{path, 0, 0}), path); }
 
 }  // namespace gr1x::slugs

@@ -13,7 +13,9 @@ namespace gr1x::slugs {
 // a `## Variable limits:` comment, redundant with x's domain) are dropped; a warning says when
 // they are missing. `## Integer without bits: k:v...v` in a variable section (written by gr1x)
 // declares an integer with one value. Every other formula line is one conjunct.
-// Initial semantics: InitSemantics::EnvAllSysExists. Throws SourceError with file:line, worded as
+// Initial semantics: InitSemantics::EnvAllSysExists (slugs' default), or All when the file starts
+// with the line gr1x writes for it (kRoboticsSemanticsMarker, "# Run slugs with
+// --sysInitRoboticsSemantics"). Throws SourceError with file:line, worded as
 // slugs words its errors.
 Gr1Spec parse_slugsin(std::string_view text, const std::string& filename);
 Gr1Spec read_slugsin(const std::string& path);

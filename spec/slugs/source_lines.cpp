@@ -1,8 +1,6 @@
 #include "spec/slugs/source_lines.h"
 
 #include <array>
-#include <fstream>
-#include <sstream>
 
 namespace gr1x::slugs {
 
@@ -165,12 +163,8 @@ std::optional<std::string> disallowed_variable(Section s, const Variable& v, boo
     return std::nullopt;
 }
 
-std::string read_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw SourceError(SourcePos{path, 0, 0}, "cannot open the file", "check the path and permissions");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
+InitSemantics initial_semantics(std::string_view text) {
+    return text.starts_with(kRoboticsSemanticsMarker) ? InitSemantics::All : InitSemantics::EnvAllSysExists;
 }
 
 }  // namespace gr1x::slugs

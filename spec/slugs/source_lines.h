@@ -55,7 +55,11 @@ std::vector<SectionLine> split_sections(std::string_view text, const std::string
 // variables), or nullopt when it may.
 [[nodiscard]] std::optional<std::string> disallowed_variable(Section s, const Variable& v, bool next);
 
-// Reads a whole file; throws SourceError when it cannot be opened.
-std::string read_file(const std::string& path);
+// The first line gr1x's writers give a file whose specification has the `all` initial semantics
+// (LTLMoP's); the readers take it back, so that an exported specification keeps its meaning.
+inline constexpr std::string_view kRoboticsSemanticsMarker = "# Run slugs with --sysInitRoboticsSemantics";
+// `all` when `text` starts with kRoboticsSemanticsMarker, else slugs' default (env-all-sys-exists).
+[[nodiscard]] InitSemantics initial_semantics(std::string_view text);
+
 
 }  // namespace gr1x::slugs

@@ -7,6 +7,7 @@
 #include "spec/slugs/prefix_parser.h"
 #include "spec/slugs/source_lines.h"
 #include "spec/slugs/variable_syntax.h"
+#include "spec/text_file.h"
 
 namespace gr1x::slugs {
 
@@ -44,7 +45,7 @@ Gr1Spec parse_structuredslugs(std::string_view text, const std::string& filename
     const std::vector<SectionLine> lines = split_sections(text, filename, HeaderStyle::Structured);
     Gr1Spec spec;
     spec.format = InputFormat::StructuredSlugs;
-    spec.init = InitSemantics::EnvAllSysExists;
+    spec.init = initial_semantics(text);
     spec.source = filename;
     for (const auto& sl : lines)
         if (is_variable_section(sl.section) && !sl.line.comment) declare(spec, sl, filename);
@@ -63,6 +64,6 @@ Gr1Spec parse_structuredslugs(std::string_view text, const std::string& filename
     return spec;
 }
 
-Gr1Spec read_structuredslugs(const std::string& path) { return parse_structuredslugs(read_file(path), path); }
+Gr1Spec read_structuredslugs(const std::string& path) { return parse_structuredslugs(read_text_file(path, SourcePos{path, 0, 0}), path); }
 
 }  // namespace gr1x::slugs

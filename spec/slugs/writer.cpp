@@ -18,9 +18,8 @@ namespace {
 std::string header(const Gr1Spec& spec, std::string_view format) {
     std::string out;
     if (spec.init == InitSemantics::All)
-        out +=
-            "# Run slugs with --sysInitRoboticsSemantics: every start allowed by both initial conditions must be "
-            "winning (LTLMoP's convention).\n";
+        out += std::string(kRoboticsSemanticsMarker) +
+               ": every start allowed by both initial conditions must be winning (LTLMoP's convention).\n";
     out += "# Written by gr1x from " + (spec.source.empty() ? std::string("a specification") : spec.source) + " (" +
            std::string(input_format_name(spec.format)) + ") as " + std::string(format) + ".\n";
     return out;

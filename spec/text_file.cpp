@@ -1,0 +1,21 @@
+#include "spec/text_file.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace gr1x {
+
+std::string read_text_file(const std::string& path, const SourcePos& pos) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw SourceError(pos, "cannot read '" + path + "': no such file");
+    if (std::filesystem::is_directory(path, ec))
+        throw SourceError(pos, "cannot read '" + path + "': it is a directory");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SourceError(pos, "cannot read '" + path + "'", "check the file's permissions");
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+}  // namespace gr1x
