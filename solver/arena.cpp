@@ -199,13 +199,14 @@ private:
 
     // The successor states of a move are a function of its input and its reply list: once
     // interned, a repeated (input, reply list) pair is copied, not hashed again. Off when
-    // goals read next values (they are labelled edge by edge) or pairs seldom repeat.
+    // goals read next values (they are labelled edge by edge) or fewer than 4 in 5 look-ups find their pair
+    // (measured: at 60 % the copying does not pay for the look-ups).
     bool add_memoized_edges(uint32_t input, uint32_t replies) {
         if (replies == 0 || !memo_.on) return false;
         ++memo_.lookups;
         const auto it = memo_.index.find(memo_key(input, replies));
         if (it == memo_.index.end()) {
-            if (memo_.lookups >= kMemoProbe && memo_.hits * 2 < memo_.lookups) memo_ = Memo{};
+            if (memo_.lookups >= kMemoProbe && memo_.hits * 5 < memo_.lookups * 4) memo_ = Memo{};
             return false;
         }
         ++memo_.hits;
@@ -251,6 +252,7 @@ private:
     }
 
     void finish() {
+        memo_ = Memo{};  // before the reverse edges: it is not needed any more
         const uint32_t n = states_.size();
         a_.move_begin.push_back(static_cast<uint32_t>(a_.move_state.size()));
         a_.edge_begin.push_back(static_cast<uint32_t>(a_.edge_target.size()));

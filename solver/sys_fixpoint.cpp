@@ -1,5 +1,7 @@
 #include "solver/sys_fixpoint.h"
 
+#include <algorithm>
+
 namespace gr1x {
 
 namespace {
@@ -99,8 +101,13 @@ private:
         uint32_t head = 0;
         uint32_t tail = 0;
         for (uint32_t s = 0; s < n; ++s) {
-            if (y.test(s)) continue;
-            for (uint32_t m = a_.move_begin[s]; m < a_.move_begin[s + 1]; ++m) {
+            const uint32_t first = a_.move_begin[s];
+            const uint32_t last = a_.move_begin[s + 1];
+            if (y.test(s)) {
+                std::fill(count_.begin() + first, count_.begin() + last, kHeld);
+                continue;
+            }
+            for (uint32_t m = first; m < last; ++m) {
                 uint32_t c = 0;
                 for (uint32_t e = a_.edge_begin[m]; e < a_.edge_begin[m + 1]; ++e) {
                     const uint32_t t = a_.edge_target[e];
@@ -120,16 +127,20 @@ private:
                 const uint32_t e = a_.rev_edge[k];
                 if ((js.test(e) && t_in_z) || je.test(e)) continue;  // not counted through X
                 const uint32_t m = a_.edge_move[e];
-                const uint32_t s = a_.move_state[m];
-                if (!x.test(s) || y.test(s)) continue;  // gone already, or held by Y
                 if (--count_[m] == 0) {
-                    x.reset(s);
-                    queue_[tail++] = s;
+                    const uint32_t s = a_.move_state[m];
+                    if (x.test(s)) {
+                        x.reset(s);
+                        queue_[tail++] = s;
+                    }
                 }
             }
         }
         return x;
     }
+
+    // The count of a move of a state in Y: no pass decrements it to 0 (an arena has < 2^31 edges).
+    static constexpr uint32_t kHeld = 1U << 31;
 
     const Arena& a_;
     const std::vector<Bitset>& env_goals_;
