@@ -374,25 +374,24 @@ void expect_ltlmop_round_trip(const std::string& path) {
     expect_same_parts(spec, prefix, Check::Semantic);
 }
 
-TEST(SlugsWriter, BundledLtlmopExamplesRoundTrip) {
+// Round-trips every .spec below `dir`; returns how many there were.
+size_t round_trip_specs_below(const std::string& dir) {
     size_t seen = 0;
-    for (const auto& e : std::filesystem::directory_iterator(test::source_path("examples/hallway")))
+    for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
         if (e.path().extension() == ".spec") {
             expect_ltlmop_round_trip(e.path().string());
             ++seen;
         }
-    EXPECT_GE(seen, 3u);
+    return seen;
+}
+
+TEST(SlugsWriter, BundledLtlmopExamplesRoundTrip) {
+    EXPECT_GE(round_trip_specs_below(test::source_path("examples/hallway")), 3u);
 }
 
 TEST(SlugsWriter, SharedLtlmopExamplesRoundTrip) {
     GR1X_REQUIRE_SHARED();
-    size_t seen = 0;
-    for (const auto& e : std::filesystem::recursive_directory_iterator(test::shared_path("examples")))
-        if (e.path().extension() == ".spec") {
-            expect_ltlmop_round_trip(e.path().string());
-            ++seen;
-        }
-    EXPECT_GE(seen, 17u);
+    EXPECT_GE(round_trip_specs_below(test::shared_path("examples")), 17u);
 }
 
 TEST(SlugsWriter, OnlyTheFirstLineCarriesTheRoboticsSemantics) {
