@@ -25,7 +25,8 @@ std::string domain_text(const Variable& v) {
 nlohmann::json spec_json(const Gr1Spec& spec) {
     nlohmann::json vars = nlohmann::json::array();
     for (const auto& v : spec.variables)
-        vars.push_back({{"name", v.name}, {"player", v.player == Player::Env ? "env" : "sys"}, {"domain", domain_text(v)}});
+        vars.push_back(
+            {{"name", v.name}, {"player", v.player == Player::Env ? "env" : "sys"}, {"domain", domain_text(v)}});
     nlohmann::json parts = nlohmann::json::object();
     for (const Part p : kAllParts) {
         nlohmann::json list = nlohmann::json::array();
@@ -85,14 +86,17 @@ void print_text(const Gr1Spec& spec) {
 }  // namespace
 
 Command add_parse(CLI::App& app) {
-    auto* cmd = app.add_subcommand("parse", "Print the variables and the six parts with the provenance of each conjunct");
+    auto* cmd =
+        app.add_subcommand("parse", "Print the variables and the six parts with the provenance of each conjunct");
     cmd->footer("Example: gr1x parse examples/hallway/hallway_livelock.spec --json");
     auto o = std::make_shared<CommonOptions>();
     add_common_options(*cmd, *o, false);
     return {cmd, [o] {
                 const Gr1Spec spec = load(*o);
-                if (o->json) std::cout << spec_json(spec).dump(2) << "\n";
-                else print_text(spec);
+                if (o->json)
+                    std::cout << spec_json(spec).dump(2) << "\n";
+                else
+                    print_text(spec);
                 return kOk;
             }};
 }

@@ -1,6 +1,7 @@
 #include "solver/arena.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <limits>
 #include <string>
@@ -228,15 +229,17 @@ private:
     void add_edge(uint32_t target) {
         const auto e = static_cast<uint32_t>(a_.edge_target.size());
         a_.edge_target.push_back(target);
-        for (auto& g : edge_goals_)
-            if (g.formula->eval(slots_.data())) g.edges.push_back(e);
+        for (auto& g : edge_goals_) {
+            if (e / 64 >= g.words.size()) g.words.push_back(0);
+            if (g.formula->eval(slots_.data())) g.words[e / 64] |= uint64_t{1} << (e % 64);
+        }
     }
 
     void check_limits() {
         if ((explored_ & 0xfff) != 0) return;
         // edge_move is filled at the end: count it now.
-        const uint64_t bytes = a_.bytes() + a_.edge_target.size() * 4 + states_.bytes() + env_moves_.cache_bytes() + sys_moves_.cache_bytes() +
-                               memo_.bytes();
+        const uint64_t bytes = a_.bytes() + a_.edge_target.size() * 4 + states_.bytes() + env_moves_.cache_bytes() +
+                               sys_moves_.cache_bytes() + memo_.bytes();
         if (bytes > limits_.max_memory_bytes)
             throw ResourceLimit("the arena needs " + std::to_string(bytes >> 20) + " MiB, beyond --max-memory " +
                                 std::to_string(limits_.max_memory_bytes >> 20) + " MiB, after " +
@@ -272,7 +275,9 @@ private:
         a_.env_goals.assign(std::max<size_t>(env_goal_f_.size(), 1), Bitset(m, env_goal_f_.empty()));
         a_.sys_goals.assign(std::max<size_t>(sys_goal_f_.size(), 1), Bitset(m, sys_goal_f_.empty()));
         for (const auto& g : edge_goals_)
-            for (const uint32_t e : g.edges) (*g.bits)[g.index].set(e);
+            for (size_t w = 0; w < g.words.size(); ++w)
+                for (uint64_t bits = g.words[w]; bits != 0; bits &= bits - 1)
+                    (*g.bits)[g.index].set(static_cast<uint32_t>(w * 64 + static_cast<size_t>(std::countr_zero(bits))));
         // Initial conditions over the reachable states.
         a_.initial = Bitset(n);
         for (const uint32_t s : a_.init_group_states) a_.initial.set(s);
@@ -307,7 +312,7 @@ private:
         const CompiledFormula* formula;
         std::vector<Bitset>* bits;
         size_t index;
-        std::vector<uint32_t> edges;  // the edges where it holds
+        std::vector<uint64_t> words;  // bit e: it holds on edge e
     };
     void collect_edge_goals(const std::vector<CompiledFormula>& goals, std::vector<Bitset>& bits) {
         for (size_t g = 0; g < goals.size(); ++g)

@@ -13,9 +13,9 @@
 namespace gr1x {
 
 struct EnvFixpoint {
-    Bitset losing;                       // E: states the environment wins from
-    std::vector<uint32_t> level;         // 1-based step (Z round, goal j) where the state entered E; 0 outside
-    std::vector<uint32_t> prevented;     // the j of that step
+    Bitset losing;                    // E: states the environment wins from
+    std::vector<uint32_t> level;      // 1-based step (Z round, goal j) where the state entered E; 0 outside
+    std::vector<uint32_t> prevented;  // the j of that step
     // witness[j][i][s]: the move the environment takes at s (memory i, j = prevented[s]);
     // kNoMove elsewhere. Empty unless asked for.
     std::vector<std::vector<std::vector<uint32_t>>> witness;

@@ -1,11 +1,11 @@
 // Bitset against a std::vector<bool> model: set_range on every range of small sizes
 // around word boundaries, and the set operations on random contents.
+#include "solver/bitset.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 #include <vector>
-
-#include "solver/bitset.h"
 
 namespace gr1x {
 namespace {
@@ -52,8 +52,14 @@ TEST(Bitset, OperationsAgreeWithModel) {
         std::vector<bool> ma(size, false);
         std::vector<bool> mb(size, false);
         for (uint32_t i = 0; i < size; ++i) {
-            if (rng() % 3 == 0) { a.set(i); ma[i] = true; }
-            if (rng() % 2 == 0) { b.set(i); mb[i] = true; }
+            if (rng() % 3 == 0) {
+                a.set(i);
+                ma[i] = true;
+            }
+            if (rng() % 2 == 0) {
+                b.set(i);
+                mb[i] = true;
+            }
         }
         Bitset both = a;
         both &= b;

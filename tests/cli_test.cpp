@@ -198,8 +198,8 @@ TEST(Cli, BadInputNamesFileAndLineWithExitCode2) {
     const auto r = gr1x("check " + bad);
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.output.find(bad + ":6"), std::string::npos) << r.output;
-    for (const std::string missing : {"/nonexistent/file.spec", "/nonexistent/file.structuredslugs",
-                                      "/nonexistent/file.slugsin"}) {
+    for (const std::string missing :
+         {"/nonexistent/file.spec", "/nonexistent/file.structuredslugs", "/nonexistent/file.slugsin"}) {
         const auto m = gr1x("check " + missing);
         EXPECT_EQ(m.exit_code, 2) << missing;
         EXPECT_NE(m.output.find(missing + ": error: cannot read '" + missing + "': no such file"), std::string::npos)

@@ -106,6 +106,8 @@ Gr1Spec parse_slugsin(std::string_view text, const std::string& filename) {
     return SlugsinReader(text, filename).run();
 }
 
-Gr1Spec read_slugsin(const std::string& path) { return parse_slugsin(read_text_file(path, SourcePos{path, 0, 0}), path); }
+Gr1Spec read_slugsin(const std::string& path) {
+    return parse_slugsin(read_text_file(path, SourcePos{path, 0, 0}), path);
+}
 
 }  // namespace gr1x::slugs

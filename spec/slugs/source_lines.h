@@ -61,5 +61,4 @@ inline constexpr std::string_view kRoboticsSemanticsMarker = "# Run slugs with -
 // `all` when `text` starts with kRoboticsSemanticsMarker, else slugs' default (env-all-sys-exists).
 [[nodiscard]] InitSemantics initial_semantics(std::string_view text);
 
-
 }  // namespace gr1x::slugs

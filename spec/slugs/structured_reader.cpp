@@ -64,6 +64,8 @@ Gr1Spec parse_structuredslugs(std::string_view text, const std::string& filename
     return spec;
 }
 
-Gr1Spec read_structuredslugs(const std::string& path) { return parse_structuredslugs(read_text_file(path, SourcePos{path, 0, 0}), path); }
+Gr1Spec read_structuredslugs(const std::string& path) {
+    return parse_structuredslugs(read_text_file(path, SourcePos{path, 0, 0}), path);
+}
 
 }  // namespace gr1x::slugs
