@@ -57,7 +57,7 @@ const Case kCases[] = {
     {"unresolvable_requirement.spec", "unresolvable_requirement.spec", "cannot tell what kind of requirement", 1, 14},
     {"missing_operator.spec", "missing_operator.spec", "expected 'and' or 'or' before 'hall'", 1, 13},
     {"robot_starts_at.spec", "robot_starts_at.spec", "expected 'in <region>' or 'with <actions>'", 1, 14},
-    {"unsupported_parser.spec", "unsupported_parser.spec", "parser 'ltl' is not supported yet", 11, 1},
+    {"unsupported_parser.spec", "unsupported_parser.spec", "parser 'slurp' is not supported yet", 11, 1},
     {"region_split_in_pieces.spec", "region_split_in_pieces.spec",
      "mapped to 2 pieces (p1, p2); that is not supported yet", 26, 1},
     {"others_not_empty.spec", "others_not_empty.spec",

@@ -184,12 +184,6 @@ uint32_t Translator::new_memory(const std::string& base) {
     return spec_.add_variable(std::move(v));
 }
 
-void Translator::finish() {
-    for (const PropKind k : {PropKind::Sensor, PropKind::Action, PropKind::Custom})
-        for (const Prop* p : vocab_.of_kind(k))
-            if (used_.count(p->var) == 0)
-                spec_.warnings.push_back(spec_.variables[p->var].declared_at.to_string() + ": warning: " +
-                                         std::string(kind_name(k)) + " '" + p->name + "' is never used");
-}
+void Translator::finish() { warn_unused(vocab_, used_, spec_); }
 
 }  // namespace gr1x::ltlmop

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "spec/ltlmop/ltl_spec.h"
 #include "spec/ltlmop/region_list.h"
 #include "spec/ltlmop/regions_file.h"
 #include "spec/ltlmop/spec_file.h"
@@ -16,9 +17,9 @@ namespace gr1x::ltlmop {
 namespace {
 
 void check_parser(const SpecFile& f) {
-    if (f.options.parser == "structured") return;
+    if (f.options.parser == "structured" || f.options.parser == "ltl") return;
     throw SourceError(f.options.parser_pos, "parser '" + printable(f.options.parser) + "' is not supported yet",
-                      "gr1x reads the structured-English parser ('parser: structured') only");
+                      "gr1x reads structured English ('parser: structured') and LTLMoP's LTL ('parser: ltl')");
 }
 
 RegionsFile load_regions(const SpecFile& f, const FileReader& read_file) {
@@ -95,8 +96,11 @@ Gr1Spec parse_ltlmop(std::string_view spec_text, const std::string& spec_path, c
     add_option_warnings(f, spec);
     const RobotRegions regions = robot_regions(map, f, spec.warnings);
     const Vocabulary vocab = declare(f, map, regions, spec);
-    translate_structured_english(f.spec, spec_path, vocab, spec);
     spec.workspace = make_workspace(map, regions, vocab.location_var());
+    if (f.options.parser == "ltl")
+        translate_ltl(f.spec, spec_path, vocab, *spec.workspace, spec);
+    else
+        translate_structured_english(f.spec, spec_path, vocab, spec);
     for (auto& c : topology_conjuncts(*spec.workspace, map, regions)) spec.part(Part::SysTrans).push_back(std::move(c));
     validate(spec, false);
     return spec;

@@ -57,4 +57,12 @@ Formula Vocabulary::stay() const {
                             LinearSum::of(VarRef{location_var_, false}));
 }
 
+void warn_unused(const Vocabulary& vocab, const std::set<uint32_t>& used, Gr1Spec& spec) {
+    for (const PropKind k : {PropKind::Sensor, PropKind::Action, PropKind::Custom})
+        for (const Prop* p : vocab.of_kind(k))
+            if (used.count(p->var) == 0)
+                spec.warnings.push_back(spec.variables[p->var].declared_at.to_string() +
+                                        ": warning: " + std::string(kind_name(k)) + " '" + p->name + "' is never used");
+}
+
 }  // namespace gr1x::ltlmop

@@ -6,11 +6,13 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "spec/formula.h"
+#include "spec/gr1_spec.h"
 
 namespace gr1x::ltlmop {
 
@@ -61,5 +63,9 @@ private:
     std::map<std::string, size_t, std::less<>> index_;
     std::map<std::string, Unusable, std::less<>> unusable_;
 };
+
+// Warns (in spec.warnings, at its declaration) about every sensor, action and custom
+// proposition of `vocab` whose variable is not in `used`.
+void warn_unused(const Vocabulary& vocab, const std::set<uint32_t>& used, Gr1Spec& spec);
 
 }  // namespace gr1x::ltlmop

@@ -8,7 +8,7 @@ camera, 0
 
 CompileOptions:
 decompose: False
-parser: ltl
+parser: slurp
 
 Customs: # List of custom propositions
 carrying
