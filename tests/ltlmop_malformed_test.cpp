@@ -44,7 +44,6 @@ const Case kCases[] = {
     {"locative_phrase.spec", "locative_phrase.spec", "locative phrase 'near ...' is not supported yet", 1, 7},
     {"obstacle_used.spec", "obstacle_used.spec", "'pillar' is an obstacle", 1, 7},
     {"boundary_used.spec", "boundary_used.spec", "'boundary' is the boundary of the workspace", 1, 7},
-    {"iff_with_stay.spec", "iff_with_stay.spec", "cannot be used with 'if and only if'", 1, 12},
     {"edge_of_two_propositions.spec", "edge_of_two_propositions.spec", "takes exactly one proposition", 1, 13},
     {"if_without_then.spec", "if_without_then.spec", "'if' without 'then'", 1, 1},
     {"robot_edge_in_assumption.spec", "robot_edge_in_assumption.spec", "cannot be used in an environment assumption", 1,
@@ -65,7 +64,7 @@ const Case kCases[] = {
     {"missing_region_file.spec", "missing_region_file.spec", "the region file '", 16, 1},
     {"sensor_without_flag.spec", "sensor_without_flag.spec", "expected '<name>, 0' or '<name>, 1', found 'fire 1'", 19,
      1},
-    {"declared_twice.spec", "declared_twice.spec", "proposition 'radio' is declared twice", 19, 1},
+    {"declared_twice.spec", "declared_twice.spec", "proposition 'radio' is declared twice: as an action at ", 19, 1},
     {"region_and_sensor.spec", "region_and_sensor.spec", "'porch' is both a region and a sensor", 19, 1},
     {"locative_region_in_mapping.spec", "locative_region_in_mapping.spec",
      "locative region 'near$porch$50' in RegionMapping is not supported yet", 30, 1},
@@ -126,6 +125,19 @@ TEST(LtlmopMalformedCorpus, EveryFileIsListed) {
     for (const auto& entry : std::filesystem::directory_iterator(dir()))
         EXPECT_EQ(listed.count(entry.path().filename().string()), 1u) << entry.path();
     EXPECT_GE(std::size(kCases), 30u);  // issue 2: at least 30 malformed inputs
+}
+
+// Both declarations are named with file:line:column, the earlier first.
+TEST(LtlmopMalformedCorpus, DeclaredTwiceNamesBothDeclarations) {
+    const std::string path = dir() + "/declared_twice.spec";
+    try {
+        (void)ltlmop::read_ltlmop(path);
+        FAIL();
+    } catch (const SourceError& e) {
+        EXPECT_EQ(e.message(), "proposition 'radio' is declared twice: as an action at " + path +
+                                   ":5:1 and as a sensor at " + path + ":19:1")
+            << e.what();
+    }
 }
 
 TEST(LtlmopMalformedCorpus, HintsNameTheNearestPropositionAndTheLaterDefinition) {

@@ -5,9 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "solver/solve.h"
 #include "spec/formula.h"
 #include "spec/ltlmop/ltlmop_reader.h"
 #include "tests/support/paths.h"
+#include "tests/support/reference_solver.h"
 
 namespace gr1x {
 namespace {
@@ -235,6 +237,30 @@ TEST(LtlmopConditionals, StayThere) {
                 {"radio' | radio -> region' = region"});
     expect_only("if you are in hall then stay there", Part::SysTrans, {"region' = hall -> region' = region"});
     expect_only("If you are sensing fire then stay", Part::SysTrans, {"fire' -> region' = region"});
+}
+
+// Stay there if and only if C: stay when C holds at the next step, move when it does not
+// (LTLMoP's G(C' <-> stay)).
+TEST(LtlmopConditionals, StayThereIfAndOnlyIf) {
+    expect_only("Stay there if and only if you are sensing fire", Part::SysTrans, {"fire' <-> region' = region"});
+    expect_only("stay if and only if you were in hall", Part::SysTrans, {"region = hall <-> region' = region"});
+}
+
+// "Do a and do b if and only if C" (LTLMoP's 2011 examples): the repeated keyword is dropped.
+TEST(LtlmopConditionals, RepeatedDoAndSenseInOneRequirement) {
+    expect_only("Do radio and do pick_up if and only if you are in hall", Part::SysTrans,
+                {"region' = hall <-> radio' & pick_up'"});
+    expect_only("If you were in hall then do not sense fire", Part::EnvTrans, {"region = hall -> !fire'"});
+    expect_only("Always do radio or do not pick_up", Part::SysTrans, {"radio' | !pick_up'"});
+    expect_only("Do (do radio) and not (do pick_up)", Part::SysTrans, {"radio' & !pick_up'"});
+    expect_only("sense fire and sense person", Part::EnvTrans, {"fire' & person'"});
+}
+
+// "R if C" without then: read as "If C then R" (LTLMoP rejects it).
+TEST(LtlmopConditionals, RequirementIfCondition) {
+    expect_only("Visit kitchen if not fire", Part::SysGoals, {"!fire -> region = kitchen"});
+    expect_only("Do radio if you are sensing fire", Part::SysTrans, {"fire' -> radio'"});
+    expect_only("Stay there if you are activating radio", Part::SysTrans, {"radio' -> region' = region"});
 }
 
 TEST(LtlmopConditionals, GoToAndStayThereUnderACondition) {
@@ -599,6 +625,33 @@ TEST(LtlmopProvenance, UnusedPropositionsAreWarnedAbout) {
     bool warned = false;
     for (const auto& w : s.warnings) warned = warned || w.find("sensor 'fire' is never used") != std::string::npos;
     EXPECT_TRUE(warned);
+}
+
+// The verdicts of the new sentence forms on tiny specs: the brute-force reference and the
+// solver agree, and each pair differs in the one sentence that decides it.
+void expect_verdict(const std::string& block, bool expected) {
+    SCOPED_TRACE(block);
+    const Gr1Spec s = translate(block);
+    EXPECT_EQ(test::reference_solve(s).realizable(InitSemantics::All), expected);
+    EXPECT_EQ(solve(s, SolveOptions{}).realizable, expected);
+}
+
+TEST(LtlmopSentenceVerdicts, NewFormsAgreeWithTheReference) {
+    // stay iff fire: with fire off the robot must move, so it cannot keep to the porch
+    expect_verdict("Robot starts in porch\nStay there if and only if you are sensing fire\nAlways porch", false);
+    expect_verdict("Robot starts in porch\nIf you are sensing fire then stay there\nAlways porch", true);
+    // ... and when the fire is off now and then it can go round to the kitchen
+    expect_verdict("Infinitely often not fire\nStay there if and only if you are sensing fire\nVisit kitchen", true);
+    expect_verdict("Stay there if and only if you are sensing fire\nVisit kitchen", false);
+    // in the hall both actions, but never the radio: the hall is closed
+    expect_verdict("Do radio and do pick_up if and only if you are in hall\nAlways not radio\nVisit hall", false);
+    expect_verdict("Do radio and do pick_up if and only if you are in hall\nAlways not radio\nVisit kitchen", true);
+    // the assumption "after the hall, no fire" is what makes the goal reachable
+    expect_verdict("If you were in hall then do not sense fire\nVisit hall and not fire", true);
+    expect_verdict("Visit hall and not fire", false);
+    // R if C
+    expect_verdict("Visit kitchen if fire\nAlways not kitchen", false);
+    expect_verdict("Visit kitchen if fire\nInfinitely often not fire\nAlways not kitchen", true);
 }
 
 }  // namespace

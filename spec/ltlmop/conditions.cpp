@@ -210,7 +210,8 @@ void Translator::conditional_requirement(Connective op, Tokens cond, Tokens req,
         });
     }
     if (const size_t k = safety_keyword(req); k > 0) {
-        const Tokens phi = req.subspan(k);
+        const std::vector<Token> plain = without_inner_keywords(req.subspan(k));
+        const Tokens phi(plain);
         reject_any(phi, "a safety ('" + req[0].text + "')");
         return for_each_member(phi, [&] {
             const Body b = body(phi, Timing::Next, req[0]);
@@ -219,12 +220,9 @@ void Translator::conditional_requirement(Connective op, Tokens cond, Tokens req,
             emit(part, connect(op, c, b.formula));
         });
     }
-    if (is_word(req[0], "stay") && (req.size() == 1 || (req.size() == 2 && is_word(req[1], "there")))) {
-        if (op == Connective::Iff)
-            sentence().fail_at(where, "'stay there' cannot be used with 'if and only if'",
-                               "write 'If <condition> then stay there'");
+    // Stay there if and only if C: C' <-> stay, so the robot moves whenever C does not hold.
+    if (is_word(req[0], "stay") && (req.size() == 1 || (req.size() == 2 && is_word(req[1], "there"))))
         return emit(Part::SysTrans, connect(op, condition(cond, {false, false}, Timing::Current), vocab_.stay()));
-    }
     sentence().fail_at(req[0], "cannot tell what kind of requirement '" + printable(text_of(req), 60) + "' is",
                        "a requirement starts with always/do/sense (safety), visit/go to/infinitely often (goal), "
                        "or is 'stay there'");

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <map>
+#include <string_view>
+#include <utility>
 
 #include "spec/ltlmop/text_util.h"
 
@@ -124,17 +126,27 @@ const Section& required_section(const SectionFile& file, std::string_view title)
     return *s;
 }
 
-// Reports the later of two declarations of one name.
+// Reports the later of two declarations of one name, with the positions of both.
 void check_unique(const SpecFile& spec) {
-    std::map<std::string, const Proposition*> seen;
-    for (const auto* list : {&spec.sensors, &spec.actions, &spec.customs})
+    struct Declared {
+        const Proposition* prop;
+        std::string_view kind;
+    };
+    std::map<std::string, Declared> seen;
+    const std::pair<const std::vector<Proposition>*, std::string_view> lists[] = {
+        {&spec.sensors, "a sensor"}, {&spec.actions, "an action"}, {&spec.customs, "a custom proposition"}};
+    for (const auto& [list, kind] : lists)
         for (const auto& p : *list) {
-            const auto [it, fresh] = seen.emplace(p.name, &p);
+            const auto [it, fresh] = seen.emplace(p.name, Declared{&p, kind});
             if (fresh) continue;
-            const Proposition& later = it->second->pos.line > p.pos.line ? *it->second : p;
-            const Proposition& earlier = &later == &p ? *it->second : p;
-            throw SourceError(later.pos, "proposition '" + p.name + "' is declared twice",
-                              "it is also declared on line " + std::to_string(earlier.pos.line));
+            Declared first = it->second;
+            Declared second{&p, kind};
+            if (first.prop->pos.line > second.prop->pos.line) std::swap(first, second);
+            throw SourceError(second.prop->pos,
+                              "proposition '" + p.name + "' is declared twice: as " + std::string(first.kind) + " at " +
+                                  first.prop->pos.to_string() + " and as " + std::string(second.kind) + " at " +
+                                  second.prop->pos.to_string(),
+                              "a name can stand for one proposition only; remove or rename one of them");
         }
 }
 

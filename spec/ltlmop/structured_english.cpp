@@ -224,7 +224,9 @@ void Translator::init_outputs(Tokens alpha) {
 
 // Always φ: G(φ') with every proposition at the next step; `all G` gives one conjunct per
 // member, `any G` is an error (LTLMoP's error 13).
-void Translator::safety(Tokens phi, const Token& keyword) {
+void Translator::safety(Tokens requirement, const Token& keyword) {
+    const std::vector<Token> plain = without_inner_keywords(requirement);
+    const Tokens phi(plain);
     reject_any(phi, "a safety ('" + keyword.text + "')");
     for_each_member(phi, [&] {
         const Body b = body(phi, Timing::Next, keyword);
@@ -260,7 +262,23 @@ bool Translator::conditional(Tokens t) {
         conditional_requirement(Connective::Iff, t.subspan(i + 4), t.first(i), t[i]);
         return true;
     }
+    // R if C (without 'then'): read as If C then R.
+    if (if_at != std::string::npos && if_at > 0 && then_at == std::string::npos) {
+        conditional_requirement(Connective::If, t.subspan(if_at + 1), t.first(if_at), t[if_at]);
+        return true;
+    }
     return false;
+}
+
+std::vector<Token> without_inner_keywords(Tokens toks) {
+    std::vector<Token> out;
+    for (size_t i = 0; i < toks.size(); ++i) {
+        const bool keyword = is_word(toks[i], "do") || is_word(toks[i], "sense");
+        const bool after_operator = i == 0 || is_connective(toks[i - 1]) || toks[i - 1].kind == Tok::Not ||
+                                    is_word(toks[i - 1], "not") || toks[i - 1].kind == Tok::LParen;
+        if (!(keyword && after_operator)) out.push_back(toks[i]);
+    }
+    return out;
 }
 
 size_t liveness_keyword(Tokens t) {

@@ -133,6 +133,9 @@ private:
     const Token* member_ = nullptr;  // ALL expansion: the member standing for the quantifier
 };
 
+// A safety's body without the `do` and `sense` that repeat its keyword inside it ("Do a and
+// do b", "do not sense c"): those that start it or follow and, or, not or '('.
+[[nodiscard]] std::vector<Token> without_inner_keywords(Tokens toks);
 // Tokens that start a requirement: the number of keyword tokens, or 0.
 [[nodiscard]] size_t liveness_keyword(Tokens toks);
 [[nodiscard]] size_t safety_keyword(Tokens toks);
