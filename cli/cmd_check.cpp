@@ -26,7 +26,8 @@ nlohmann::json result_json(const Gr1Spec& spec, const SolveResult& r, const RunS
                                                          : nlohmann::json(std::string(failure_name(d.failure)))},
                      {"goal", goal_json(spec, d)},
                      {"summary", d.summary},
-                     {"findings", d.findings}};
+                     {"findings", d.findings},
+                     {"warnings", spec.warnings}};
     j["counts"] = {{"reachable", r.counts.reachable},
                    {"winning", r.counts.winning},
                    {"winning_env_init", r.counts.winning_env_init},

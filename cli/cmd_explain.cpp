@@ -72,10 +72,13 @@ Command add_explain(CLI::App& app) {
                     print_stats(std::cerr, st);
                 }
                 if (!o->html.empty()) write_file(o->html, html_report(spec, e));
-                if (o->common.json)
-                    std::cout << json_text(json_report(spec, e)) << "\n";
-                else
+                if (o->common.json) {
+                    nlohmann::json j = json_report(spec, e);
+                    j["warnings"] = spec.warnings;
+                    std::cout << json_text(j) << "\n";
+                } else {
                     std::cout << text_report(spec, e, isatty(STDOUT_FILENO) != 0);
+                }
                 return e.result.realizable ? kRealizable : kUnrealizable;
             }};
 }

@@ -80,7 +80,6 @@ void print_text(const Gr1Spec& spec) {
             std::cout << "\n";
         }
     }
-    for (const auto& w : spec.warnings) std::cerr << "warning: " << w << "\n";
 }
 
 }  // namespace

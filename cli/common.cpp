@@ -60,6 +60,7 @@ InitSemantics init_of(const Gr1Spec& spec, const CommonOptions& o) {
 Gr1Spec load(const CommonOptions& o) {
     Gr1Spec spec = load_spec(o.file);
     spec.init = init_of(spec, o);
+    for (const auto& w : spec.warnings) std::cerr << w << "\n";
     return spec;
 }
 

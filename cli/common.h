@@ -37,7 +37,8 @@ struct CommonOptions {
 
 // Adds FILE, --init, --json, --quiet, --max-states and --max-memory to `cmd`.
 void add_common_options(CLI::App& cmd, CommonOptions& o, bool solving = true);
-// Loads and validates the spec, applying --init.
+// Loads and validates the spec, applying --init; prints its warnings on stderr (every
+// subcommand loads once, so they are printed once).
 Gr1Spec load(const CommonOptions& o);
 // SolveOptions from the common options, with a progress line on stderr (on a terminal,
 // unless --quiet) once the work has taken more than a second.

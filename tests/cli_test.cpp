@@ -192,6 +192,28 @@ TEST(Cli, VerdictExitCodes) {
     EXPECT_EQ(gr1x("explain -q " + example("hallway_livelock.spec")).exit_code, 20);
 }
 
+// Every command prints the warnings made while reading, as parse does: on stderr, once each;
+// check --json and explain --json also carry them. The spec is in LTLMoP's raw LTL.
+TEST(Cli, ReadingWarningsArePrintedByEveryCommand) {
+    const std::string spec = test::source_path("tests/data/ltlmop/ltl_patrol.spec");
+    const std::string warning = spec + ":16:1: warning: sensor 'person' is never used\n";
+    const std::string strategy = temp("gr1x_cli_warnings.json");
+    for (const std::string& cmd :
+         std::vector<std::string>{"parse ", "parse --json ", "check -q ", "check -q --json ", "explain -q ",
+                                  "explain -q --json ", "synth -q -o " + strategy + " "}) {
+        const auto err = test::run_command(test::gr1x_binary() + " " + cmd + spec + " 2>&1 >/dev/null", false);
+        size_t times = 0;
+        for (size_t at = err.output.find(warning); at != std::string::npos; at = err.output.find(warning, at + 1))
+            ++times;
+        EXPECT_EQ(times, 1U) << cmd << err.output;
+        const auto out = test::run_command(test::gr1x_binary() + " " + cmd + spec + " 2>/dev/null", false);
+        EXPECT_EQ(out.exit_code, cmd.starts_with("parse") ? 0 : 10) << cmd << out.output;
+        if (cmd.find("--json") == std::string::npos) continue;
+        const auto j = nlohmann::json::parse(out.output);
+        EXPECT_EQ(j["warnings"], nlohmann::json::array({warning.substr(0, warning.size() - 1)})) << cmd;
+    }
+}
+
 TEST(Cli, BadInputNamesFileAndLineWithExitCode2) {
     const std::string bad = temp("gr1x_cli_bad.structuredslugs");
     std::ofstream(bad) << "[INPUT]\na\n[OUTPUT]\nb\n[SYS_TRANS]\nb' -> nope\n";

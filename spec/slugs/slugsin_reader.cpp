@@ -86,7 +86,7 @@ private:
             const bool init = limits_.contains({VarRef{i, false}, env ? Section::EnvInit : Section::SysInit});
             const bool trans = limits_.contains({VarRef{i, true}, env ? Section::EnvTrans : Section::SysTrans});
             if (init && trans) continue;
-            spec_.warnings.push_back(v.declared_at.to_string() + ": the integer '" + v.name + "' (" +
+            spec_.warnings.push_back(v.declared_at.to_string() + ": warning: the integer '" + v.name + "' (" +
                                      std::to_string(v.lo) + "..." + std::to_string(v.hi) + ") has no '" +
                                      std::string(kLimitsComment) + "' lines in its " + (env ? "ENV" : "SYS") +
                                      "_INIT and _TRANS sections; gr1x keeps it in range, slugs would let the " +

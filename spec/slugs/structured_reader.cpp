@@ -23,7 +23,7 @@ void declare(Gr1Spec& spec, const SectionLine& sl, const std::string& filename) 
     // forever on one, so say so.
     if (v.type == VarType::Integer && v.lo < 0)
         spec.warnings.push_back(
-            v.declared_at.to_string() + ": '" + v.name +
+            v.declared_at.to_string() + ": warning: '" + v.name +
             "' has a negative lower bound; gr1x reads it, but slugs' compiler.py loops forever on it");
     spec.add_variable(std::move(v));
 }
