@@ -139,10 +139,15 @@ TEST(LtlmopLtlNames, PrefixesAndRegions) {
 TEST(LtlmopLtlNames, RegionBits) {
     expect_sys("s.bit0", "region = kitchen | region = garden");
     expect_sys("s.bit1", "region = hall | region = garden");
-    expect_sys("!s.bit0 & s.bit1", "!(region = kitchen | region = garden) & (region = hall | region = garden)");
+    // a code reads as its region
+    expect_sys("!s.bit0 & s.bit1", "region = hall");
+    expect_sys("next(s.bit0 & s.bit1) -> s.carrying & s.bit0",
+               "region' = garden -> carrying & (region = kitchen | region = garden)");
+    expect_sys("!(s.bit0 | s.bit1)", "!(region = kitchen | region = garden | region = hall | region = garden)");
     expect_only("--\n[](next(s.bit0))", Part::SysTrans, {"region' = kitchen | region' = garden"});
     // three rooms a 00, b 01, c 10: the code 11 is no region
-    expect_only("--\n!(s.bit0 & s.bit1)", Part::SysInit, {"!(region = c & region = b)"}, "three_rooms.regions");
+    expect_only("--\n!(s.bit0 & s.bit1)", Part::SysInit, {"TRUE"}, "three_rooms.regions");
+    expect_only("--\n[]<>(s.bit0 & !s.bit1)", Part::SysGoals, {"region = c"}, "three_rooms.regions");
     expect_error("--\ns.bit2", "unknown proposition 's.bit2'", 2, 1);
     expect_error("--\nbit0", "the region bit 'bit0' must be written s.bit0", 2, 1);
 }

@@ -187,9 +187,9 @@ private:
     }
 
     Formula junction(const LtlNode& n, const Context& c) {
+        if (n.op == LtlOp::And) return conjunction(n, c);
         std::vector<Formula> fs;
         for (const auto& child : n.children) fs.push_back(convert(child, c));
-        if (n.op == LtlOp::And) return Formula::conj(std::move(fs));
         if (n.op == LtlOp::Or) return Formula::disj(std::move(fs));
         Formula f = fs[0];
         for (size_t i = 1; i < fs.size(); ++i)
@@ -197,6 +197,45 @@ private:
                 : n.op == LtlOp::Implies ? Formula::implies(f, fs[i])
                                          : Formula::iff(f, fs[i]);
         return f;
+    }
+
+    // The region bits among the operands (`!s.bit0 & s.bit1`) become the regions whose code
+    // has those bits, so that a code reads as its region.
+    Formula conjunction(const LtlNode& n, const Context& c) {
+        std::vector<Formula> fs;
+        std::vector<char> allowed(regions_, 1);
+        bool bits = false;
+        for (const auto& child : n.children) {
+            const LtlNode& name = child.op == LtlOp::Not ? child.children[0] : child;
+            const std::optional<uint32_t> k = name.op == LtlOp::Name ? region_bit_of(name.text) : std::nullopt;
+            if (!k) {
+                fs.push_back(convert(child, c));
+                continue;
+            }
+            robot_next(name, c);
+            bits = true;
+            for (uint32_t i = 0; i < regions_; ++i)
+                if (has_bit(i, *k) == (child.op == LtlOp::Not)) allowed[i] = 0;
+        }
+        if (bits) fs.push_back(regions_where(allowed, c.next));
+        return Formula::conj(std::move(fs));
+    }
+
+    // k when `name` is s.bit<k>, a region bit (and no proposition of that name).
+    [[nodiscard]] std::optional<uint32_t> region_bit_of(std::string_view name) const {
+        if (!name.starts_with("s.") || vocab_.find(name.substr(2)) != nullptr) return std::nullopt;
+        const auto k = bit_index(name.substr(2), "bit");
+        return k && *k < width_ ? k : std::nullopt;
+    }
+
+    [[nodiscard]] bool has_bit(uint32_t region, uint32_t k) const { return ((region >> (width_ - 1 - k)) & 1U) != 0; }
+
+    // `region = i | ...` over the regions marked in `allowed`.
+    [[nodiscard]] Formula regions_where(const std::vector<char>& allowed, bool next) const {
+        std::vector<Formula> fs;
+        for (uint32_t i = 0; i < regions_; ++i)
+            if (allowed[i] != 0) fs.push_back(Formula::equals({vocab_.location_var(), next}, static_cast<int32_t>(i)));
+        return Formula::disj(std::move(fs));
     }
 
     Formula next(const LtlNode& n, const Context& c) {
@@ -293,12 +332,10 @@ private:
     }
 
     // s.bit<k>: the regions whose index has bit k set (bit 0 the most significant).
-    Formula region_bit(uint32_t k, bool next) const {
-        std::vector<Formula> fs;
-        for (uint32_t i = 0; i < regions_; ++i)
-            if (((i >> (width_ - 1 - k)) & 1U) != 0)
-                fs.push_back(Formula::equals({vocab_.location_var(), next}, static_cast<int32_t>(i)));
-        return Formula::disj(std::move(fs));
+    [[nodiscard]] Formula region_bit(uint32_t k, bool next) const {
+        std::vector<char> allowed(regions_);
+        for (uint32_t i = 0; i < regions_; ++i) allowed[i] = has_bit(i, k) ? 1 : 0;
+        return regions_where(allowed, next);
     }
 
     // Region i encoded on the sensor bits.
@@ -306,7 +343,7 @@ private:
         std::vector<Formula> bits;
         for (uint32_t k = 0; k < width_; ++k) {
             const Formula b = Formula::atom({sensor_bits_[k], next});
-            bits.push_back(((i >> (width_ - 1 - k)) & 1U) != 0 ? b : !b);
+            bits.push_back(has_bit(i, k) ? b : !b);
         }
         return Formula::conj(std::move(bits));
     }
