@@ -289,8 +289,10 @@ TEST(LtlmopLtlMacros, FollowSensorConstraintsCopiesTheTopologyOntoTheSensorBits)
         warned = warned ||
                  w.find("the sensors sbit0, sbit1 (the followed target's region bits) are added") != std::string::npos;
     EXPECT_TRUE(warned);
-    // LTLMoP's earlier name of the macro
+    // LTLMoP's earlier name of the macro, with any spacing
     EXPECT_EQ(user(read("ENVIRONMENT TOPOLOGY\n--", "three_rooms.regions"), Part::EnvTrans), user(s, Part::EnvTrans));
+    EXPECT_EQ(user(read("ENVIRONMENT \t TOPOLOGY\n--", "three_rooms.regions"), Part::EnvTrans),
+              user(s, Part::EnvTrans));
 }
 
 TEST(LtlmopLtlMacros, DeclaredSensorBitsAreUsedAndAFullEncodingNeedsNoValidityConjunct) {

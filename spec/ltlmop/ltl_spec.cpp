@@ -111,7 +111,8 @@ private:
         Sentence(path_, *first).fail(first->indent + 1, message, hint);
     }
 
-    // The first line that uses a macro of the followed target, if any.
+    // The first line that uses a macro of the followed target, if any: its sensor bits are
+    // made before any line is read, so that a formula may name them before the macro.
     static const SpecLine* sensor_bit_macro(const std::vector<SpecLine>& lines) {
         for (const auto& line : lines) {
             const std::string_view t = uncommented(line.text);
@@ -325,6 +326,7 @@ private:
             fail(n,
                  "TARGET_IS_STATIONARY refers to the next step, so it may only be used inside [] (and not in "
                  "next())");
+        if (sensor_bits_.empty()) add_sensor_bits(sentence_->line());
         std::vector<Formula> same;
         for (const uint32_t v : sensor_bits_)
             same.push_back(Formula::iff(Formula::atom({v, true}), Formula::atom({v, false})));
@@ -351,6 +353,7 @@ private:
     // FOLLOW_SENSOR_CONSTRAINTS: from the target's region it stays or moves to a neighbour;
     // its bits always encode a region (when not every code is one).
     void follow_target(const LtlNode& n, Side side) {
+        if (sensor_bits_.empty()) add_sensor_bits(sentence_->line());
         for (uint32_t i = 0; i < regions_; ++i) {
             std::vector<Formula> to{sensor_code(i, true)};
             for (const uint32_t j : ws_.neighbours(i)) to.push_back(sensor_code(j, true));
