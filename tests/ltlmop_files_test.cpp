@@ -59,6 +59,30 @@ TEST(LtlmopSectionFile, CrLfLineEndings) {
     EXPECT_EQ(texts(*f.find("S")->find("A")), V{"x"});
 }
 
+// Lines end as Python's universal newlines end them; a UTF-8 byte order mark is skipped.
+TEST(LtlmopSectionFile, CrOnlyMixedLineEndingsAndByteOrderMark) {
+    for (const char* text : {"=== S ===\rA:\rx\r\rB:\ry", "\xEF\xBB\xBF=== S ===\nA:\r\nx\r\rB:\ny\n"}) {
+        const SectionFile f = parse_section_file(text, "s");
+        ASSERT_EQ(f.sections.size(), 1u) << text;
+        EXPECT_EQ(texts(*f.find("S")->find("A")), V{"x"});
+        const Header* b = f.find("S")->find("B");
+        ASSERT_NE(b, nullptr);
+        EXPECT_EQ(texts(*b), V{"y"});
+        EXPECT_EQ(b->line, 5u);  // "\r\r" is two line ends, "\r\n" one
+    }
+}
+
+TEST(LtlmopSectionFile, NulByteIsReportedAtItsLineAndColumn) {
+    try {
+        (void)parse_section_file(std::string_view("A:\rab\0c\n", 9), "s");
+        FAIL();
+    } catch (const SourceError& e) {
+        EXPECT_EQ(e.pos().line, 2u);
+        EXPECT_EQ(e.pos().column, 3u);
+        EXPECT_NE(e.message().find("NUL byte"), std::string::npos);
+    }
+}
+
 TEST(LtlmopSectionFile, DataBeforeAnyHeaderIsAnError) {
     try {
         (void)parse_section_file("# c\nstray\nA:\n", "s");

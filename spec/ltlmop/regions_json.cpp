@@ -12,7 +12,7 @@ namespace {
 
 using nlohmann::json;
 
-// Reports a problem with one region object at the line where its "name" key is.
+// Reports a problem with one region object where its "name" key is (or where the object starts).
 class RegionContext {
 public:
     RegionContext(SourcePos pos, std::string label) : pos_(std::move(pos)), label_(std::move(label)) {}
@@ -89,11 +89,32 @@ RegionShape region(const json& obj, const RegionContext& ctx) {
     return r;
 }
 
-// The file line of the i-th `"name"` key, or the header line.
-std::vector<uint32_t> name_lines(const Header& h) {
-    std::vector<uint32_t> out;
-    for (const auto& d : h.data)
-        if (d.text.find("\"name\"") != std::string::npos) out.push_back(d.line);
+// The byte offset in `text` (a valid JSON array) of each element of the array: of its "name"
+// key when the element is an object that has one, else of the element itself.
+std::vector<size_t> element_offsets(std::string_view text) {
+    std::vector<size_t> out;
+    int depth = 0;
+    bool element_next = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == ' ' || c == '\t' || c == '\n' || c == '\r') continue;
+        if (element_next && c != ']') out.push_back(i);
+        element_next = false;
+        if (c == '"') {
+            const size_t open = i;
+            for (++i; i < text.size() && text[i] != '"'; ++i)
+                if (text[i] == '\\') ++i;
+            const size_t after = text.find_first_not_of(" \t\n\r", i + 1);
+            const bool key = after != std::string_view::npos && text[after] == ':';
+            if (depth == 2 && key && text.substr(open + 1, i - open - 1) == "name") out.back() = open;
+        } else if (c == '[' || c == '{') {
+            element_next = ++depth == 1;
+        } else if (c == ']' || c == '}') {
+            --depth;
+        } else if (c == ',') {
+            element_next = depth == 1;
+        }
+    }
     return out;
 }
 
@@ -113,19 +134,19 @@ SourcePos data_position(const Header& h, const std::string& path, size_t offset)
 std::vector<RegionShape> read_json_regions(const Header& h, const std::string& path) {
     std::string text;
     for (const auto& d : h.data) text += d.text + "\n";
-    const json doc = parse_json(
-        text, "the Regions data", [&](size_t offset) { return data_position(h, path, offset); },
-        "the region list must be one JSON array of region objects");
-    if (!doc.is_array()) throw SourceError(SourcePos{path, h.line, 0}, "the Regions JSON must be an array");
-    const std::vector<uint32_t> lines = name_lines(h);
+    const auto at = [&](size_t offset) { return data_position(h, path, offset); };
+    const json doc =
+        parse_json(text, "the Regions data", at, "the region list must be one JSON array of region objects");
+    if (!doc.is_array()) throw SourceError(at(text.find_first_not_of(" \t\n\r")), "the Regions JSON must be an array");
+    const std::vector<size_t> offsets = element_offsets(text);
     std::vector<RegionShape> out;
     for (size_t i = 0; i < doc.size(); ++i) {
-        const uint32_t line = i < lines.size() ? lines[i] : h.line;
         const json& obj = doc[i];
         const std::string label = obj.is_object() && obj.contains("name") && obj["name"].is_string()
                                       ? "'" + printable(obj["name"].get<std::string>()) + "'"
                                       : "#" + std::to_string(i + 1);
-        out.push_back(region(obj, RegionContext(SourcePos{path, line, 0}, label)));
+        out.push_back(
+            region(obj, RegionContext(i < offsets.size() ? at(offsets[i]) : SourcePos{path, h.line, 0}, label)));
     }
     return out;
 }

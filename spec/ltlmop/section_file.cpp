@@ -1,6 +1,5 @@
 #include "spec/ltlmop/section_file.h"
 
-#include <algorithm>
 #include <optional>
 
 #include "spec/ltlmop/text_util.h"
@@ -48,11 +47,6 @@ std::optional<std::string> header_name(std::string_view line) {
     return std::string(line.substr(0, i));
 }
 
-std::string_view without_line_end(std::string_view line) {
-    while (!line.empty() && (line.back() == '\r' || line.back() == '\n')) line.remove_suffix(1);
-    return line;
-}
-
 void drop_trailing_blanks(Header& h) {
     while (!h.data.empty() && h.data.back().text.empty()) h.data.pop_back();
 }
@@ -61,8 +55,7 @@ class Reader {
 public:
     explicit Reader(const std::string& path) { file_.path = path; }
 
-    void line(std::string_view raw, uint32_t number) {
-        const std::string_view text = without_line_end(raw);
+    void line(std::string_view text, uint32_t number) {
         if (auto title = section_title(trim(text))) return start_section(*title, number);
         if (auto name = header_name(text)) return start_header(*name, number);
         const std::string_view data = trim(text);
@@ -102,23 +95,30 @@ private:
     Header* header_ = nullptr;
 };
 
+// The lines of `text`, which end in "\n", "\r\n" or "\r" (as Python reads them).
+std::vector<std::string_view> split_lines(std::string_view text) {
+    std::vector<std::string_view> lines;
+    size_t start = 0;
+    while (start < text.size()) {
+        size_t end = text.find_first_of("\r\n", start);
+        if (end == std::string_view::npos) end = text.size();
+        lines.push_back(text.substr(start, end - start));
+        start = end + (text.substr(end).starts_with("\r\n") ? 2 : 1);
+    }
+    return lines;
+}
+
 }  // namespace
 
 SectionFile parse_section_file(std::string_view text, const std::string& path) {
-    if (const size_t nul = text.find('\0'); nul != std::string_view::npos) {
-        const auto line =
-            static_cast<uint32_t>(1 + std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n'));
-        throw SourceError(SourcePos{path, line, 0}, "this is not a text file (it contains a NUL byte)");
-    }
+    if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // UTF-8 byte order mark
+    const std::vector<std::string_view> lines = split_lines(text);
+    for (size_t i = 0; i < lines.size(); ++i)
+        if (const size_t nul = lines[i].find('\0'); nul != std::string_view::npos)
+            throw SourceError(SourcePos{path, static_cast<uint32_t>(i + 1), static_cast<uint32_t>(nul + 1)},
+                              "this is not a text file (it contains a NUL byte)");
     Reader reader(path);
-    uint32_t number = 0;
-    size_t start = 0;
-    while (start < text.size()) {
-        size_t end = text.find('\n', start);
-        if (end == std::string_view::npos) end = text.size();
-        reader.line(text.substr(start, end - start), ++number);
-        start = end + 1;
-    }
+    for (size_t i = 0; i < lines.size(); ++i) reader.line(lines[i], static_cast<uint32_t>(i + 1));
     return reader.finish();
 }
 

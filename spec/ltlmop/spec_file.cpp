@@ -190,7 +190,8 @@ SpecFile parse_spec_file(std::string_view text, const std::string& path) {
     }
     const Header* s = specification.find("Spec");
     if (s == nullptr)
-        throw SourceError(SourcePos{path, specification.line, 0}, "the SPECIFICATION section has no 'Spec:' block");
+        throw SourceError(SourcePos{path, specification.line, 1}, "the SPECIFICATION section has no 'Spec:' block",
+                          "the sentences of the specification follow a line 'Spec:' inside this section");
     spec.spec = spec_lines(*s);
     warn_on_extra_headers(specification, spec);
     return spec;
