@@ -87,5 +87,6 @@ Command add_counterstrategy(CLI::App& app);
 Command add_verify(CLI::App& app);
 Command add_explain(CLI::App& app);
 Command add_play(CLI::App& app);
+Command add_repair(CLI::App& app);
 
 }  // namespace gr1x::cli

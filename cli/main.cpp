@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
     app.footer("Exit codes: 10 realizable, 20 unrealizable, 1 usage, 2 input error, 3 resource limit.");
     std::vector<Command> commands;
     for (auto add :
-         {add_parse, add_export, add_check, add_explain, add_synth, add_counterstrategy, add_verify, add_play})
+         {add_parse, add_export, add_check, add_explain, add_synth, add_counterstrategy, add_verify, add_play, add_repair})
         commands.push_back(add(app));
     try {
         app.parse(argc, argv);

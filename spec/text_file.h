@@ -2,6 +2,8 @@
 #pragma once
 
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "spec/source_error.h"
 
@@ -11,5 +13,9 @@ namespace gr1x {
 // is a directory", "...: it is not a regular file") when it cannot be read: only regular
 // files (or links to them) are read, so a device such as /dev/zero is refused, not read forever.
 [[nodiscard]] std::string read_text_file(const std::string& path, const SourcePos& pos);
+
+// The lines of `text` without their ends, which are "\n", "\r\n" or "\r" (as Python reads
+// them); a last line without an end counts, an empty text has no line.
+[[nodiscard]] std::vector<std::string_view> split_lines(std::string_view text);
 
 }  // namespace gr1x

@@ -84,7 +84,7 @@ TEST(Cli, ParseTextShowsPartsAndProvenance) {
                             "  [user, line 4:1, #1] !horn    # Robot starts in dock with false\n"),
               std::string::npos)
         << r.output;
-    EXPECT_NE(r.output.find("hallway.regions:31] region = dock -> region' = dock | region' = hall_west\n"),
+    EXPECT_NE(r.output.find("hallway.regions:31:9] region = dock -> region' = dock | region' = hall_west\n"),
               std::string::npos)
         << r.output;
     EXPECT_NE(r.output.find("  [topology of dock, "), std::string::npos) << r.output;

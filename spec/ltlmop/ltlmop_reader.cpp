@@ -106,13 +106,14 @@ Gr1Spec parse_ltlmop(std::string_view spec_text, const std::string& spec_path, c
     return spec;
 }
 
+std::optional<std::string> read_region_file_from_disk(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+    return read_text_file(path, SourcePos{path, 0, 0});
+}
+
 Gr1Spec read_ltlmop(const std::string& spec_path) {
-    const std::string text = read_text_file(spec_path, SourcePos{spec_path, 0, 0});
-    return parse_ltlmop(text, spec_path, [](const std::string& path) -> std::optional<std::string> {
-        std::error_code ec;
-        if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
-        return read_text_file(path, SourcePos{path, 0, 0});
-    });
+    return parse_ltlmop(read_text_file(spec_path, SourcePos{spec_path, 0, 0}), spec_path, read_region_file_from_disk);
 }
 
 }  // namespace gr1x::ltlmop

@@ -22,4 +22,7 @@ Gr1Spec read_ltlmop(const std::string& spec_path);
 using FileReader = std::function<std::optional<std::string>(const std::string& path)>;
 Gr1Spec parse_ltlmop(std::string_view spec_text, const std::string& spec_path, const FileReader& read_file);
 
+// The FileReader of read_ltlmop(): the file's text from disk, nothing when it is not a regular file.
+std::optional<std::string> read_region_file_from_disk(const std::string& path);
+
 }  // namespace gr1x::ltlmop

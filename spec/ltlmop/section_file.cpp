@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "spec/ltlmop/text_util.h"
+#include "spec/text_file.h"
 
 namespace gr1x::ltlmop {
 
@@ -94,19 +95,6 @@ private:
     SectionFile file_;
     Header* header_ = nullptr;
 };
-
-// The lines of `text`, which end in "\n", "\r\n" or "\r" (as Python reads them).
-std::vector<std::string_view> split_lines(std::string_view text) {
-    std::vector<std::string_view> lines;
-    size_t start = 0;
-    while (start < text.size()) {
-        size_t end = text.find_first_of("\r\n", start);
-        if (end == std::string_view::npos) end = text.size();
-        lines.push_back(text.substr(start, end - start));
-        start = end + (text.substr(end).starts_with("\r\n") ? 2 : 1);
-    }
-    return lines;
-}
 
 }  // namespace
 

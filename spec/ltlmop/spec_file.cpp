@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "spec/ltlmop/text_util.h"
+#include "spec/text_file.h"
 
 namespace gr1x::ltlmop {
 
@@ -204,6 +205,22 @@ std::string region_file_path(const SpecFile& spec) {
     const std::filesystem::path p(relative);
     if (p.is_absolute()) return p.string();
     return (std::filesystem::path(spec.path).parent_path() / p).lexically_normal().string();
+}
+
+std::string moved_spec_text(std::string_view text, const std::string& path, const std::string& new_path) {
+    const SectionFile file = parse_section_file(text, path);
+    SpecFile spec;
+    spec.path = path;
+    read_region_file(file, spec);
+    namespace fs = std::filesystem;
+    const fs::path target = fs::absolute(region_file_path(spec)).lexically_normal();
+    const fs::path folder = fs::absolute(new_path).parent_path();
+    const std::string relative = target.lexically_relative(folder).generic_string();
+    const uint32_t line = spec.region_file_pos.line;
+    std::string out;
+    uint32_t number = 0;
+    for (const std::string_view l : split_lines(text)) out += (++number == line ? relative : std::string(l)) + "\n";
+    return out;
 }
 
 }  // namespace gr1x::ltlmop

@@ -63,4 +63,8 @@ struct SpecFile {
 // The path of the region file: `region_file` resolved against the spec's folder.
 [[nodiscard]] std::string region_file_path(const SpecFile& spec);
 
+// The text of the spec `path` as it must read when saved as `new_path`: its RegionFile line
+// made relative to the new folder (the rest unchanged). Throws SourceError as parse_spec_file.
+[[nodiscard]] std::string moved_spec_text(std::string_view text, const std::string& path, const std::string& new_path);
+
 }  // namespace gr1x::ltlmop

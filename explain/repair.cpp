@@ -1,0 +1,64 @@
+#include "explain/repair.h"
+
+#include "explain/repair_candidates.h"
+#include "explain/repair_text.h"
+#include "spec/load.h"
+
+namespace gr1x {
+
+std::string_view repair_kind_name(RepairKind k) {
+    switch (k) {
+        case RepairKind::EnvGoal: return "env-goal";
+        case RepairKind::EnvSafety: return "env-safety";
+        case RepairKind::EnvInit: return "env-init";
+        case RepairKind::DropGuarantee: return "drop-guarantee";
+    }
+    return "?";
+}
+
+void check_repairable(const Gr1Spec& spec) {
+    if (spec.format == InputFormat::Slugsin)
+        throw SourceError(SourcePos{spec.source, 0, 0}, "repairs are written in LTLMoP or structuredslugs files",
+                          "a slugsin file can be exported first: gr1x export --to structuredslugs");
+}
+
+namespace {
+
+// Is the edited file, read again as `path`, realizable, with assumptions the environment
+// can keep? A file the reader does not accept is not.
+bool repaired(const std::string& path, const std::string& text, const SolveOptions& limits) {
+    Gr1Spec edited;
+    try {
+        edited = parse_spec(text, path);
+    } catch (const SourceError&) {
+        return false;
+    }
+    SolveOptions o = limits;
+    o.diagnose = true;
+    o.strategy = o.counterstrategy = false;
+    const SolveResult r = solve(edited, o);
+    return r.realizable && r.diagnosis && !r.diagnosis->vacuous;
+}
+
+}  // namespace
+
+RepairSearch suggest_repairs(const std::string& path, std::string_view text, const Gr1Spec& spec, const Explanation& e,
+                             const RepairOptions& options) {
+    check_repairable(spec);
+    RepairSearch out;
+    if (e.result.realizable) return out;
+    for (const RepairCandidate& c : repair_candidates(spec, e)) {
+        if (out.repairs.size() >= options.max || out.candidates >= options.max_candidates) break;
+        Repair r{c.kind, repair_edits(spec, text, c), repair_summary(spec, c), repair_cost(spec, c), c.restriction, {}};
+        if (r.edits.empty()) continue;
+        r.edited_text = apply_edits(text, spec, r.edits, r.summary);
+        ++out.candidates;
+        if (repaired(path, r.edited_text, options.solve))
+            out.repairs.push_back(std::move(r));
+        else
+            ++out.rejected;
+    }
+    return out;
+}
+
+}  // namespace gr1x

@@ -1,0 +1,67 @@
+// Repair suggestions for an unrealizable specification: edits of the user's own file (a
+// sentence or line added, or one commented out), read off the explanation's trap and core,
+// and each kept only when the edited file, read again by gr1x's reader, is realizable and
+// not merely vacuously so.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "explain/explanation.h"
+#include "solver/solve.h"
+#include "spec/gr1_spec.h"
+
+namespace gr1x {
+
+enum class RepairKind : uint8_t {
+    EnvGoal,        // an environment liveness added: the trap's input cannot be kept forever
+    EnvSafety,      // an environment safety added: the move that forces a deadlock is ruled out
+    EnvInit,        // an environment initial condition added: a losing start is ruled out
+    DropGuarantee,  // a sentence of the core (or a robot start) removed, for specs no assumption saves
+};
+// "env-goal", "env-safety", "env-init", "drop-guarantee"
+std::string_view repair_kind_name(RepairKind k);
+
+// One change of the file. An addition appends `text` to the part it belongs to; a removal
+// comments out the file line `line` (1-based).
+struct FileEdit {
+    bool remove = false;
+    uint32_t line = 0;  // removal: the file line
+    Part part = Part::EnvTrans;
+    std::string text;  // addition: the sentence or formula in the input's syntax; removal: the line
+};
+
+struct Repair {
+    RepairKind kind = RepairKind::EnvGoal;
+    std::vector<FileEdit> edits;
+    std::string summary;      // what the change says, in words
+    std::string cost;         // what it rules out or gives up, in words
+    double restriction = 0;   // share of the (state, input) situations an added assumption rules out
+    std::string edited_text;  // the whole file with the edits applied
+};
+
+struct RepairOptions {
+    SolveOptions solve;            // limits for each check
+    uint32_t max = 5;              // suggestions returned at most
+    uint32_t max_candidates = 64;  // candidates checked at most
+};
+
+struct RepairSearch {
+    std::vector<Repair> repairs;  // verified, best first
+    uint32_t candidates = 0;      // candidates checked
+    uint32_t rejected = 0;        // of those: not realizable, only vacuously so, or not read back
+};
+
+// Preconditions: `spec` was read from the file `path` whose content is `text` (an LTLMoP
+// .spec or a .structuredslugs file), and `e` explains it as unrealizable.
+// Postcondition: each repair's edited_text, read as the file `path`, is realizable under
+// the same initial semantics, and its environment can keep its assumptions.
+RepairSearch suggest_repairs(const std::string& path, std::string_view text, const Gr1Spec& spec, const Explanation& e,
+                             const RepairOptions& options);
+
+// Throws SourceError when repairs cannot be written in this format (slugsin).
+void check_repairable(const Gr1Spec& spec);
+
+}  // namespace gr1x

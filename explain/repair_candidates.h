@@ -1,0 +1,44 @@
+// The candidate repairs of an unrealizable specification, read off its explanation: the
+// situations of its deadlocks, the inputs its livelock trap holds, the sentences of its core.
+// Candidates are unverified; explain/repair.cpp checks each one.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "explain/explanation.h"
+#include "explain/repair.h"
+#include "spec/gr1_spec.h"
+
+namespace gr1x {
+
+// `var` has `value` (in the current state, or in the next one for a situation's input).
+struct Literal {
+    uint32_t var = 0;
+    int32_t value = 0;
+    friend auto operator<=>(const Literal&, const Literal&) = default;
+};
+
+// A state (current values) and the environment's next input; either may be empty.
+struct Situation {
+    std::vector<Literal> state;
+    std::vector<Literal> input;
+    friend auto operator<=>(const Situation&, const Situation&) = default;
+};
+
+struct RepairCandidate {
+    RepairKind kind = RepairKind::EnvGoal;
+    // EnvSafety: each situation is ruled out (the environment never gives `input` after
+    // `state`). EnvGoal: one situation whose `input` the environment may not hold forever.
+    // EnvInit: each situation's `input` (current values) is ruled out as a start.
+    std::vector<Situation> situations;
+    Part part = Part::SysTrans;  // DropGuarantee: the conjunct whose sentence is removed
+    uint32_t index = 0;
+    double restriction = 0;  // share of the situations an added assumption rules out
+};
+
+// Ordered weakest first: environment goals, then safeties ruling out the fewest situations,
+// then initial conditions, then the removal of core sentences and robot starts (each once).
+std::vector<RepairCandidate> repair_candidates(const Gr1Spec& spec, const Explanation& e);
+
+}  // namespace gr1x

@@ -1,0 +1,200 @@
+#include "explain/repair_text.h"
+
+#include <cstdio>
+
+#include "spec/ltlmop/section_file.h"
+#include "spec/text_file.h"
+
+namespace gr1x {
+
+namespace {
+
+bool is_ltlmop(const Gr1Spec& spec) { return spec.format == InputFormat::Ltlmop; }
+
+std::string join(const std::vector<std::string>& xs, std::string_view sep) {
+    std::string s;
+    for (size_t k = 0; k < xs.size(); ++k) s += (k ? std::string(sep) : "") + xs[k];
+    return s;
+}
+
+// A current value in LTLMoP's past tense: "you were in kitchen", "you did not sense fire".
+std::string past_words(const Gr1Spec& spec, const Literal& l) {
+    const Variable& v = spec.variables[l.var];
+    if (v.role == VarRole::Location) return "you were in " + v.value_name(l.value);
+    if (v.player == Player::Env) return l.value ? "you sensed " + v.name : "you did not sense " + v.name;
+    return l.value ? "you activated " + v.name : "you did not activate " + v.name;
+}
+
+// A value as a proposition of a sentence: "person", "not person", "x = 3".
+std::string value_words(const Gr1Spec& spec, const Literal& l) {
+    const Variable& v = spec.variables[l.var];
+    if (v.type == VarType::Boolean) return l.value ? v.name : "not " + v.name;
+    return v.name + " = " + v.value_name(l.value);
+}
+
+// A value in the summary: "person on", "the robot in r5", "x = 3".
+std::string summary_words(const Gr1Spec& spec, const Literal& l) {
+    const Variable& v = spec.variables[l.var];
+    if (v.role == VarRole::Location) return "the robot in " + v.value_name(l.value);
+    if (v.type == VarType::Boolean) return v.name + (l.value ? " on" : " off");
+    return v.name + " = " + v.value_name(l.value);
+}
+
+enum class Words : uint8_t { Past, Value, Summary };
+
+std::vector<std::string> words(const Gr1Spec& spec, const std::vector<Literal>& ls, Words w) {
+    std::vector<std::string> out;
+    for (const Literal& l : ls)
+        out.push_back(w == Words::Past    ? past_words(spec, l)
+                      : w == Words::Value ? value_words(spec, l)
+                                          : summary_words(spec, l));
+    return out;
+}
+
+Formula literal(const Gr1Spec& spec, const Literal& l, bool next) {
+    const VarRef r{l.var, next};
+    if (spec.variables[l.var].type == VarType::Boolean) return l.value ? Formula::atom(r) : !Formula::atom(r);
+    return Formula::equals(r, l.value);
+}
+
+// The structuredslugs line of one situation: !(state & input') for a safety, !(input) for a goal or a start.
+std::string formula_line(const Gr1Spec& spec, RepairKind kind, const Situation& s) {
+    std::vector<Formula> fs;
+    for (const Literal& l : s.state) fs.push_back(literal(spec, l, false));
+    for (const Literal& l : s.input) fs.push_back(literal(spec, l, kind == RepairKind::EnvSafety));
+    return to_string(!Formula::conj(std::move(fs)), spec.variables);
+}
+
+// "not (a and not b)" for the situation's inputs; one input alone is simply negated.
+std::string negated_inputs(const Gr1Spec& spec, const Situation& s) {
+    if (s.input.size() == 1 && spec.variables[s.input[0].var].type == VarType::Boolean)
+        return value_words(spec, Literal{s.input[0].var, 1 - s.input[0].value});
+    return "not (" + join(words(spec, s.input, Words::Value), " and ") + ")";
+}
+
+// The structured-English sentence of one situation.
+std::string sentence(const Gr1Spec& spec, RepairKind kind, const Situation& s) {
+    if (kind == RepairKind::EnvGoal) return "Infinitely often " + negated_inputs(spec, s);
+    if (kind == RepairKind::EnvInit) return "Env starts with " + negated_inputs(spec, s);
+    if (s.state.empty()) return "Always " + negated_inputs(spec, s);
+    return "If " + join(words(spec, s.state, Words::Past), " and ") + " then always " + negated_inputs(spec, s);
+}
+
+// The file line of a conjunct's sentence (LTLMoP numbers lines inside the Spec block).
+uint32_t file_line(const Gr1Spec& spec, std::string_view text, const Provenance& p) {
+    if (!is_ltlmop(spec)) return p.pos.line;
+    const ltlmop::SectionFile f = ltlmop::parse_section_file(text, spec.source);
+    const ltlmop::Header* h = f.find_header("Spec");
+    return h == nullptr ? 0 : h->line + p.pos.line;
+}
+
+// Where lines added to `part` go: after this many lines of the file (appending the
+// section's header first when `header` is set).
+size_t insertion_point(const Gr1Spec& spec, std::string_view text, const std::vector<std::string>& lines, Part part,
+                       std::string& header) {
+    if (is_ltlmop(spec)) {
+        const ltlmop::SectionFile f = ltlmop::parse_section_file(text, spec.source);
+        const ltlmop::Header* h = f.find_header("Spec");
+        if (h == nullptr) return lines.size();
+        return h->data.empty() ? h->line : h->data.back().line;
+    }
+    const std::string wanted = part == Part::EnvGoals  ? "[ENV_LIVENESS]"
+                               : part == Part::EnvInit ? "[ENV_INIT]"
+                                                       : "[ENV_TRANS]";
+    for (size_t k = 0; k < lines.size(); ++k) {
+        const size_t b = lines[k].find_first_not_of(" \t"), e = lines[k].find_last_not_of(" \t\r");
+        if (b != std::string::npos && lines[k].substr(b, e - b + 1) == wanted) return k + 1;
+    }
+    header = wanted;
+    return lines.size();
+}
+
+std::string percent(double share) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, share >= 0.01 ? "%.0f%%" : "%.2g%%", 100 * share);
+    return buf;
+}
+
+}  // namespace
+
+std::vector<FileEdit> repair_edits(const Gr1Spec& spec, std::string_view text, const RepairCandidate& c) {
+    if (c.kind == RepairKind::DropGuarantee) {
+        const Provenance& p = spec.part(c.part)[c.index].provenance;
+        const uint32_t line = file_line(spec, text, p);
+        const std::vector<std::string_view> lines = split_lines(text);
+        if (line == 0 || line > lines.size()) return {};
+        return {FileEdit{true, line, c.part, std::string(lines[line - 1])}};
+    }
+    const Part part = c.kind == RepairKind::EnvGoal   ? Part::EnvGoals
+                      : c.kind == RepairKind::EnvInit ? Part::EnvInit
+                                                      : Part::EnvTrans;
+    std::vector<FileEdit> out;
+    for (const Situation& s : c.situations) {
+        FileEdit ed{false, 0, part, is_ltlmop(spec) ? sentence(spec, c.kind, s) : formula_line(spec, c.kind, s)};
+        out.push_back(std::move(ed));
+    }
+    return out;
+}
+
+std::string repair_summary(const Gr1Spec& spec, const RepairCandidate& c) {
+    if (c.kind == RepairKind::DropGuarantee) {
+        const Provenance& p = spec.part(c.part)[c.index].provenance;
+        return "remove '" + p.sentence + "' (line " + std::to_string(p.pos.line) + ")";
+    }
+    std::vector<std::string> parts;
+    for (const Situation& s : c.situations) {
+        const std::string in = join(words(spec, s.input, Words::Summary), " and ");
+        if (c.kind == RepairKind::EnvGoal)
+            parts.push_back("the environment does not keep " + in + " forever");
+        else if (c.kind == RepairKind::EnvInit)
+            parts.push_back("the environment does not start with " + in);
+        else if (s.state.empty())
+            parts.push_back("the environment never has " + in);
+        else
+            parts.push_back("the environment never has " + in + " right after a state with " +
+                            join(words(spec, s.state, Words::Summary), " and "));
+    }
+    return "assume that " + join(parts, "; and that ");
+}
+
+std::string repair_cost(const Gr1Spec& spec, const RepairCandidate& c) {
+    if (c.kind == RepairKind::DropGuarantee) {
+        const Part p = c.part;
+        return p == Part::SysGoals  ? "the robot no longer has to reach this goal"
+               : p == Part::SysInit ? "the robot may start in more situations"
+                                    : "the robot no longer has to keep this rule";
+    }
+    if (c.kind == RepairKind::EnvInit) return "it rules out " + percent(c.restriction) + " of the environment's starts";
+    if (c.kind == RepairKind::EnvGoal)
+        return "it rules out no single move of the environment, only holding this forever (it holds in " +
+               percent(c.restriction) + " of the environment's inputs)";
+    (void)spec;
+    return "it rules out " + percent(c.restriction) + " of the environment's moves (a state and the next input)";
+}
+
+std::string apply_edits(std::string_view text, const Gr1Spec& spec, const std::vector<FileEdit>& edits,
+                        const std::string& why) {
+    std::vector<std::string> lines;
+    for (const std::string_view l : split_lines(text)) lines.emplace_back(l);
+    std::vector<std::pair<size_t, std::vector<std::string>>> inserts;  // after line, the lines
+    for (const Part part : {Part::EnvInit, Part::EnvTrans, Part::EnvGoals}) {
+        std::vector<std::string> add;
+        for (const FileEdit& ed : edits)
+            if (!ed.remove && ed.part == part) add.insert(add.end(), {"# gr1x repair: " + why, ed.text});
+        if (add.empty()) continue;
+        std::string header;
+        const size_t at = insertion_point(spec, text, lines, part, header);
+        if (!header.empty()) add.insert(add.begin(), {"", header});
+        inserts.emplace_back(at, std::move(add));
+    }
+    for (const FileEdit& ed : edits)
+        if (ed.remove && ed.line >= 1 && ed.line <= lines.size())
+            lines[ed.line - 1] = "# gr1x repair removed this line (" + why + "): " + lines[ed.line - 1];
+    std::stable_sort(inserts.begin(), inserts.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (auto& [at, add] : inserts) lines.insert(lines.begin() + static_cast<long>(at), add.begin(), add.end());
+    std::string out;
+    for (const std::string& l : lines) out += l + "\n";
+    return out;
+}
+
+}  // namespace gr1x

@@ -1,0 +1,171 @@
+// Repair suggestions (issue 16), checked independently of how they were found: every
+// suggestion's edited file, read back by gr1x's own reader, is realizable for the
+// brute-force reference solver (or, for the larger shared examples, for the solver) and not
+// vacuously so (the robot cannot win by making the environment break its assumptions).
+#include "explain/repair.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "explain/explanation.h"
+#include "spec/load.h"
+#include "spec/slugs/writer.h"
+#include "tests/support/paths.h"
+#include "tests/support/random_spec.h"
+#include "tests/support/reference_solver.h"
+
+namespace gr1x {
+namespace {
+
+// The robot's goals replaced by FALSE: realizable exactly when the robot can force the
+// environment to break its assumptions.
+Gr1Spec vacuity_game(Gr1Spec spec) {
+    spec.part(Part::SysGoals) = {Conjunct{Formula::constant(false), {}}};
+    return spec;
+}
+
+RepairSearch repairs_of(const std::string& path, const std::string& text, const Gr1Spec& spec, uint32_t max = 64) {
+    const Explanation e = explain(spec, ExplainOptions{});
+    EXPECT_FALSE(e.result.realizable) << path;
+    RepairOptions o;
+    o.max = max;
+    return suggest_repairs(path, text, spec, e, o);
+}
+
+struct ExampleRow {
+    const char* file;
+    bool unsatisfiable;  // EXPECTED.md: the robot fails whatever the environment does
+};
+
+void PrintTo(const ExampleRow& r, std::ostream* os) { *os << r.file; }
+
+class RepairExamples : public ::testing::TestWithParam<ExampleRow> {};
+
+// Each unrealizable shared example gets a verified repair; every suggestion, applied and read
+// back, is realizable and not vacuous; an unsatisfiable one gets a repair on the robot's side.
+TEST_P(RepairExamples, EverySuggestionRepairs) {
+    GR1X_REQUIRE_SHARED();
+    const std::string path = test::shared_path(std::string("examples/") + GetParam().file);
+    const Gr1Spec spec = load_spec(path);
+    const RepairSearch s = repairs_of(path, test::read_text(path), spec);
+    ASSERT_FALSE(s.repairs.empty()) << path;
+    bool guarantee_side = false;
+    for (const Repair& r : s.repairs) {
+        const Gr1Spec fixed = parse_spec(r.edited_text, path);
+        SolveOptions o;
+        o.diagnose = true;
+        const SolveResult res = solve(fixed, o);
+        EXPECT_TRUE(res.realizable) << r.summary;
+        ASSERT_TRUE(res.diagnosis.has_value());
+        EXPECT_FALSE(res.diagnosis->vacuous) << r.summary;
+        EXPECT_FALSE(solve(vacuity_game(fixed)).realizable) << r.summary;
+        guarantee_side = guarantee_side || r.kind == RepairKind::DropGuarantee;
+        for (const FileEdit& ed : r.edits) EXPECT_NE(r.edited_text.find(ed.text), std::string::npos) << ed.text;
+    }
+    if (GetParam().unsatisfiable) {
+        EXPECT_TRUE(guarantee_side);
+    }
+    EXPECT_EQ(s.candidates, s.repairs.size() + s.rejected);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Shared, RepairExamples,
+    ::testing::Values(ExampleRow{"paper/spec1_livelock.spec", false}, ExampleRow{"paper/spec2_deadlock.spec", false},
+                      ExampleRow{"paper/fig3_deadlock.spec", false}, ExampleRow{"paper/fig4_livelock.spec", false},
+                      ExampleRow{"ltlmop/unsynth/unsynth_counter.spec", false},
+                      ExampleRow{"ltlmop/unsynth/unsynth_simple.spec", true},
+                      ExampleRow{"ltlmop/unsynth/cases/01_sys_safety_unsat_single_step.spec", true},
+                      ExampleRow{"ltlmop/unsynth/cases/03_multi_step_unsat.spec", true},
+                      ExampleRow{"ltlmop/unsynth/cases/04_sys_liveness_safety_unsat.spec", true},
+                      ExampleRow{"ltlmop/unsynth/cases/06_sys_safety_unrealizable_single_step.spec", false},
+                      ExampleRow{"ltlmop/unsynth/cases/08_multi_step_unrealizable.spec", false},
+                      ExampleRow{"ltlmop/unsynth/cases/09_sys_liveness_unrealizable.spec", false}),
+    [](const auto& param_info) { return std::filesystem::path(param_info.param.file).stem().string(); });
+
+// The paper's deadlock: the weakest assumption comes first and rules out the person only
+// where it traps the robot.
+TEST(Repair, DeadlockAssumptionIsLocalToTheTrap) {
+    GR1X_REQUIRE_SHARED();
+    const std::string path = test::shared_path("examples/paper/spec2_deadlock.spec");
+    const RepairSearch s = repairs_of(path, test::read_text(path), load_spec(path));
+    ASSERT_FALSE(s.repairs.empty());
+    const Repair& top = s.repairs.front();
+    EXPECT_EQ(top.kind, RepairKind::EnvSafety);
+    ASSERT_EQ(top.edits.size(), 1u);
+    EXPECT_EQ(top.edits[0].text, "If you were in r5 then always not person");
+    for (const Repair& r : s.repairs) EXPECT_LE(top.restriction, r.kind == RepairKind::EnvSafety ? r.restriction : 1);
+}
+
+// Random small specs through structuredslugs: every suggestion is realizable for the
+// reference solver, which shares no code with the solver that chose it, and not vacuous.
+TEST(Repair, RandomSpecsAgreeWithTheReferenceSolver) {
+    uint32_t unrealizable = 0, repaired = 0, suggestions = 0;
+    for (uint64_t seed = 1; seed <= 400; ++seed) {
+        const std::string path = "random" + std::to_string(seed) + ".structuredslugs";
+        const std::string text = slugs::write_structuredslugs(test::random_spec(seed));
+        const Gr1Spec spec = parse_spec(text, path);
+        if (test::reference_solve(spec).realizable(spec.init)) continue;
+        ++unrealizable;
+        const RepairSearch s = repairs_of(path, text, spec, 8);
+        repaired += s.repairs.empty() ? 0 : 1;
+        for (const Repair& r : s.repairs) {
+            ++suggestions;
+            const Gr1Spec fixed = parse_spec(r.edited_text, path);
+            EXPECT_TRUE(test::reference_solve(fixed).realizable(fixed.init)) << "seed " << seed << ": " << r.summary;
+            EXPECT_FALSE(test::reference_solve(vacuity_game(fixed)).realizable(fixed.init))
+                << "seed " << seed << ": " << r.summary;
+        }
+    }
+    std::cout << unrealizable << " unrealizable random specs, " << repaired << " repaired, " << suggestions
+              << " suggestions checked\n";
+    EXPECT_GT(unrealizable, 20u);
+    EXPECT_GT(repaired, unrealizable / 2);
+}
+
+// `gr1x repair --apply K -o OUT` writes repair K to OUT in another folder (the region file
+// still found), leaves the input as it was, and OUT is realizable; K beyond the list is exit 2.
+TEST(Repair, ApplyWritesARealizableCopyAndLeavesTheInput) {
+    const std::string in = test::source_path("examples/hallway/hallway_deadlock.spec");
+    const std::string before = test::read_text(in);
+    const auto dir = std::filesystem::temp_directory_path() / ("gr1x_repair_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string out = (dir / "fixed.spec").string();
+    const std::string g = test::gr1x_binary();
+    const auto listed = test::run_command(g + " repair --json " + in, false);
+    EXPECT_EQ(listed.exit_code, 20) << listed.output;
+    const auto j = nlohmann::json::parse(listed.output);
+    ASSERT_FALSE(j["repairs"].empty());
+    const auto applied = test::run_command(g + " repair " + in + " --apply 1 -o " + out);
+    EXPECT_EQ(applied.exit_code, 20) << applied.output;
+    EXPECT_EQ(test::read_text(in), before);
+    const std::string fixed = test::read_text(out);
+    EXPECT_NE(fixed.find(j["repairs"][0]["edits"][0]["text"].get<std::string>()), std::string::npos);
+    EXPECT_NE(fixed.find("# gr1x repair: "), std::string::npos);
+    EXPECT_EQ(test::run_command(g + " check " + out).exit_code, 10);
+    const auto beyond = test::run_command(g + " repair " + in + " --apply 99 -o " + out);
+    EXPECT_EQ(beyond.exit_code, 2) << beyond.output;
+    EXPECT_EQ(test::run_command(g + " repair " + in + " --apply 1").exit_code, 1);
+    EXPECT_EQ(test::run_command(g + " repair " + in + " --apply 1 -o " + in).exit_code, 1);
+    EXPECT_EQ(test::read_text(in), before);
+    EXPECT_EQ(test::run_command(g + " repair " + test::source_path("examples/hallway/hallway_patrol.spec")).exit_code,
+              10);
+    std::filesystem::remove_all(dir);
+}
+
+TEST(Repair, SlugsinIsRefusedWithAHint) {
+    Gr1Spec spec;
+    spec.format = InputFormat::Slugsin;
+    spec.source = "a.slugsin";
+    try {
+        check_repairable(spec);
+        FAIL();
+    } catch (const SourceError& e) {
+        EXPECT_NE(e.hint().find("export --to structuredslugs"), std::string::npos);
+    }
+}
+
+}  // namespace
+}  // namespace gr1x
