@@ -2,6 +2,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <iomanip>
+#include <sstream>
 #include <iostream>
 #include <memory>
 
@@ -15,7 +17,7 @@ namespace gr1x::cli {
 namespace {
 struct ExplainCli {
     CommonOptions common;
-    std::string unroll = "reactive";
+    std::string unroll = "closure";
     uint32_t depth = 0;
     bool minimize = false;
     std::string minimize_method = "deletion";
@@ -34,9 +36,12 @@ Command add_explain(CLI::App& app) {
     auto o = std::make_shared<ExplainCli>();
     add_common_options(*cmd, o->common);
     add_stats_option(*cmd, o->common);
-    cmd->add_option("--unroll", o->unroll, "livelock unrolling: reactive (follows the counterstrategy) or paper")
-        ->check(CLI::IsMember({"reactive", "paper"}));
-    cmd->add_option("--depth", o->depth, "fixed unrolling depth (default: deepen until the core is verified)");
+    cmd->add_option("--unroll", o->unroll,
+                    "how the core is found: closure (one step over the counterstrategy, the default), or a livelock "
+                    "unrolling deepened until verified: reactive (follows the counterstrategy) or paper")
+        ->check(CLI::IsMember({"closure", "reactive", "paper"}));
+    cmd->add_option("--depth", o->depth,
+                    "reactive, paper: fixed unrolling depth (default: deepen until the core is verified)");
     cmd->add_flag("--minimize", o->minimize, "also the realizability-minimal core (found with the solver)");
     cmd->add_option("--minimize-method", o->minimize_method,
                     "how --minimize searches: deletion (one check per sentence of the SAT core) or quickxplain "
@@ -54,7 +59,9 @@ Command add_explain(CLI::App& app) {
                 const double parse_seconds = seconds_since(start);
                 ExplainOptions eo;
                 eo.solve = solve_options(o->common);
-                eo.unroll = o->unroll == "paper" ? UnrollMethod::Paper : UnrollMethod::Reactive;
+                eo.unroll = o->unroll == "paper"      ? UnrollMethod::Paper
+                            : o->unroll == "reactive" ? UnrollMethod::Reactive
+                                                      : UnrollMethod::Closure;
                 if (o->depth > 0) eo.depth = o->depth;
                 eo.minimize = o->minimize;
                 eo.minimize_method =
@@ -69,6 +76,14 @@ Command add_explain(CLI::App& app) {
                     const SolveStats& v = e.result.stats;
                     st.explanation_seconds = seconds_since(start) - parse_seconds - v.arena_seconds -
                                              v.fixpoint_seconds - v.extraction_seconds;
+                    const ExplainStats& x = e.stats;
+                    std::ostringstream detail;
+                    detail << std::fixed << std::setprecision(3) << "SAT core " << x.core_seconds << " s ("
+                           << with_commas(e.sat_calls) << " SAT calls, " << with_commas(x.clauses)
+                           << " clauses, the largest query " << with_commas(x.largest_query) << "), checks "
+                           << x.check_seconds << " s (" << e.verify_checks + (e.minimal ? e.minimal->realizability_checks : 0)
+                           << " realizability checks, " << x.arena_builds << " arena builds)";
+                    st.explanation_detail = detail.str();
                     print_stats(std::cerr, st);
                 }
                 if (!o->html.empty()) write_file(o->html, html_report(spec, e));

@@ -120,13 +120,13 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-namespace {
-
 std::string with_commas(uint64_t n) {
     std::string digits = std::to_string(n);
     for (size_t i = digits.size(); i > 3; i -= 3) digits.insert(i - 3, ",");
     return digits;
 }
+
+namespace {
 
 void stats_line(std::ostream& out, const std::string& phase, double seconds, const std::string& detail) {
     std::ostringstream line;
@@ -159,7 +159,7 @@ void print_stats(std::ostream& out, const RunStats& s) {
                    " attractor passes");
     if (!s.extraction_phase.empty()) stats_line(out, s.extraction_phase, v.extraction_seconds, "");
     const double explanation = std::max(0.0, s.explanation_seconds);
-    if (s.explanation_seconds >= 0) stats_line(out, "explanation", explanation, "");
+    if (s.explanation_seconds >= 0) stats_line(out, "explanation", explanation, s.explanation_detail);
     stats_line(out, "total",
                s.parse_seconds + v.arena_seconds + v.fixpoint_seconds + v.extraction_seconds + explanation, "");
     out << "  peak memory " << std::fixed << std::setprecision(1) << static_cast<double>(s.peak_rss_kb) / 1024.0

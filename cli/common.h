@@ -62,6 +62,7 @@ struct RunStats {
     std::string extraction_phase;
     uint64_t peak_rss_kb = 0;         // getrusage(RUSAGE_SELF) ru_maxrss
     double explanation_seconds = -1;  // explain: cores, their verification, minimization (< 0: none)
+    std::string explanation_detail;   // explain: what the explanation's time went to
 };
 // RunStats of a solve that took `parse_seconds` to load; peak memory read now.
 RunStats run_stats(double parse_seconds, const SolveStats& solve, std::string extraction_phase);
@@ -71,6 +72,8 @@ void add_stats_option(CLI::App& cmd, CommonOptions& o);
 uint64_t peak_rss_kb();
 // Seconds elapsed since `start` on the steady clock.
 double seconds_since(std::chrono::steady_clock::time_point start);
+// 1234567 as "1,234,567".
+std::string with_commas(uint64_t n);
 // The --stats table: one line per phase, then the peak memory.
 void print_stats(std::ostream& out, const RunStats& s);
 

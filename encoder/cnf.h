@@ -57,6 +57,11 @@ public:
     // The selector literals of `groups` (the assumptions of a query with exactly those groups).
     [[nodiscard]] std::vector<Lit> selectors(std::span<const GroupId> groups) const;
 
+    // A hint, no constraint: a solver made by make_solver() tries `l` first when it decides
+    // var(l) (e.g. "the robot is at this node", so that a proof by cases visits the cases).
+    void prefer(Lit l) { preferred_.push_back(l); }
+    [[nodiscard]] std::span<const Lit> preferred() const { return preferred_; }
+
     // An optional name of a variable, for DIMACS comments ("" when none).
     void set_name(Var v, std::string name);
     [[nodiscard]] std::string_view name(Var v) const;
@@ -66,6 +71,7 @@ private:
     std::vector<Clause> clauses_;
     std::vector<Group> groups_;
     std::vector<std::string> names_;  // index v-1
+    std::vector<Lit> preferred_;
 };
 
 }  // namespace gr1x::encoder

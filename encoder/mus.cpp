@@ -85,22 +85,68 @@ private:
     }
 
     // Solves with the working groups except `skip` (kHard: skip none), the groups of the
-    // latest levels first among the assumptions so that conflicts tend to use them.
+    // latest levels first among the assumptions so that conflicts tend to use them. After
+    // UNSAT, failed_ holds the groups of the final conflict.
     bool solve_without(GroupId skip) {
         std::vector<Lit> assumptions = options_.assumptions;
         for (const GroupId g : assume_order_)
             if (in_work_[g] && g != skip) assumptions.push_back(cnf_.group(g).selector);
-        const bool sat = solver_.solve(assumptions);
+        const bool sat = options_.cases.empty() ? solve_whole(assumptions) : solve_cases(assumptions, skip);
         have_core_ = !sat;
         if (sat) save_model();
         return sat;
     }
 
-    // Drops the working groups of `level` whose selectors are not in the final conflict.
+    bool solve_whole(const std::vector<Lit>& assumptions) {
+        if (solver_.solve(assumptions)) return true;
+        failed_ = groups_of(solver_.failed_assumptions());
+        return false;
+    }
+
+    // Case by case, the last satisfiable case first; a case refuted before with groups
+    // that are all still working, `skip` not among them, is refuted still.
+    bool solve_cases(std::vector<Lit> assumptions, GroupId skip) {
+        const size_t n = options_.cases.size();
+        case_core_.resize(n);
+        case_refuted_.resize(n, 0);
+        std::vector<char> in_core(in_work_.size(), 0);
+        assumptions.push_back(0);
+        for (size_t k = 0; k < n; ++k) {
+            const size_t c = (last_case_ + k) % n;
+            if (!still_refuted(c, skip)) {
+                assumptions.back() = options_.cases[c];
+                if (solver_.solve(assumptions)) {
+                    last_case_ = c;
+                    return true;
+                }
+                case_core_[c] = groups_of(solver_.failed_assumptions());
+                case_refuted_[c] = 1;
+            }
+            for (const GroupId g : case_core_[c]) in_core[g] = 1;
+        }
+        failed_.clear();
+        for (GroupId g = 0; g < in_core.size(); ++g)
+            if (in_core[g]) failed_.push_back(g);
+        return false;
+    }
+
+    [[nodiscard]] bool still_refuted(size_t c, GroupId skip) const {
+        if (!case_refuted_[c]) return false;
+        return std::all_of(case_core_[c].begin(), case_core_[c].end(),
+                           [&](GroupId g) { return g != skip && in_work_[g]; });
+    }
+
+    [[nodiscard]] std::vector<GroupId> groups_of(const std::vector<Lit>& failed) const {
+        std::vector<GroupId> out;
+        for (const Lit l : failed)
+            if (const GroupId g = group_of(l); g != kHard) out.push_back(g);
+        return out;
+    }
+
+    // Drops the working groups of `level` that the last refutation did not use.
     void refine(uint32_t level) {
         std::vector<char> in_core(in_work_.size(), 0);
-        for (const Lit l : solver_.failed_assumptions())
-            if (const GroupId g = group_of(l); g != kHard) in_core[g] = 1;
+        for (const GroupId g : failed_) in_core[g] = 1;
         for (GroupId g = 0; g < in_work_.size(); ++g) {
             if (!in_work_[g] || in_core[g] || levels_[g] != level) continue;
             in_work_[g] = 0;
@@ -197,7 +243,11 @@ private:
     std::vector<uint32_t> levels_;                      // group -> removal level
     std::vector<GroupId> group_of_selector_;            // variable -> group, kHard for other variables
     std::vector<GroupId> assume_order_;                 // latest levels first
-    bool have_core_ = false;                            // the last answer was UNSAT: failed_assumptions() is valid
+    bool have_core_ = false;                            // the last answer was UNSAT: failed_ is valid
+    std::vector<GroupId> failed_;                       // the groups of the last refutation
+    std::vector<std::vector<GroupId>> case_core_;       // per case: the groups of its last refutation
+    std::vector<char> case_refuted_;                    // per case: case_core_ holds a refutation
+    size_t last_case_ = 0;                              // the case of the last model
     MusResult result_;
 };
 

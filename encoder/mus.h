@@ -14,6 +14,13 @@
 // topology part is minimal given that user part. So when a user sentence and a topology
 // fact are interchangeable the core keeps the topology fact. Refinement only drops groups
 // of the level being minimized; within a level any minimal choice may come out.
+//
+// Cases: a query that is a disjunction of many small cases (the closure query: "the robot
+// escapes at node q" for every node q) may name the case literals. Each question is then
+// asked case by case, under each literal in turn: UNSAT iff every case is, the union of the
+// cases' failed assumptions refines, and a case whose last refutation used only groups
+// still present (and not the one being tried) is not asked again. One proof by cases on a
+// single solver would decide thousands of unrelated variables between two cases.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +35,7 @@ struct MusOptions {
     std::vector<Lit> assumptions;                // extra literals held true in every query
     std::optional<std::vector<GroupId>> groups;  // the groups to start from (default: all)
     std::vector<GroupId> order;  // tried first, in this order, each a level of its own; the rest by origin
+    std::vector<Lit> cases;      // every model sets one of these (see above); empty: one query
     bool model_rotation = true;
     uint64_t max_sat_calls = 0;  // 0: no limit; when reached the answer is a core, not minimal
 };

@@ -42,6 +42,12 @@ void SatSolver::add_clause(std::span<const Lit> clause) {
     solver_->addClause_(ps);
 }
 
+void SatSolver::prefer(Lit l) {
+    const Minisat::Lit m = to_minisat(*solver_, l);
+    // MiniSat's user polarity is the sign of the decision literal: l_True decides var false.
+    solver_->setPolarity(Minisat::var(m), Minisat::sign(m) ? l_True : l_False);
+}
+
 bool SatSolver::solve(std::span<const Lit> assumptions) {
     Minisat::vec<Minisat::Lit> ps;
     for (const Lit l : assumptions) ps.push(to_minisat(*solver_, l));
@@ -81,6 +87,7 @@ SatSolver make_solver(const Cnf& cnf) {
         s.add_clause(taut);
     }
     load(s, cnf);
+    for (const Lit l : cnf.preferred()) s.prefer(l);
     return s;
 }
 

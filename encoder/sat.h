@@ -26,6 +26,8 @@ public:
     SatSolver& operator=(const SatSolver&) = delete;
 
     void add_clause(std::span<const Lit> clause);
+    // A hint: when the solver decides var(l), it tries l first.
+    void prefer(Lit l);
     // True when the clauses and the assumptions (literals taken as true) have a model.
     bool solve(std::span<const Lit> assumptions = {});
     // The value of a variable in the last model (the last solve() returned true).

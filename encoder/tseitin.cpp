@@ -240,28 +240,30 @@ std::vector<Lit> Encoding::combination_clause(const Formula& f, const std::vecto
 
 Lit Encoding::compare_literal(const Formula& f, uint32_t step, GroupId group) {
     check_combinations(f);
-    std::vector<std::vector<int32_t>> holds;
-    std::vector<std::vector<int32_t>> fails;
-    Combinations combos(f.sum(), vars_);
-    do {
-        (compare_holds(combos.total(), f.cmp_op()) ? holds : fails).push_back(combos.values());
-    } while (combos.next());
-    if (fails.empty()) return true_literal();
-    if (holds.empty()) return -true_literal();
-    if (f.sum().terms.size() == 1 && holds.size() == 1) return ref_literal(f.sum().terms[0].first, holds[0][0], step);
-    if (f.sum().terms.size() == 1 && fails.size() == 1) return -ref_literal(f.sum().terms[0].first, fails[0][0], step);
+    // A first pass counts (a comparison of one variable against a constant, `region = 5`,
+    // is one value literal: no combination is stored).
+    uint64_t holds = 0;
+    uint64_t fails = 0;
+    std::vector<int32_t> a_hold, a_fail;
+    {
+        Combinations combos(f.sum(), vars_);
+        do {
+            const bool h = compare_holds(combos.total(), f.cmp_op());
+            if ((h ? holds : fails)++ == 0) (h ? a_hold : a_fail) = combos.values();
+        } while (combos.next());
+    }
+    if (fails == 0) return true_literal();
+    if (holds == 0) return -true_literal();
+    if (f.sum().terms.size() == 1 && holds == 1) return ref_literal(f.sum().terms[0].first, a_hold[0], step);
+    if (f.sum().terms.size() == 1 && fails == 1) return -ref_literal(f.sum().terms[0].first, a_fail[0], step);
     // Exactly one combination is true (one-hot), so x <-> (the true one satisfies the comparison).
     const Lit x = cnf_.new_var();
-    for (const auto& values : holds) {
-        std::vector<Lit> c = combination_clause(f, values, step);
-        c.push_back(x);
+    Combinations combos(f.sum(), vars_);
+    do {
+        std::vector<Lit> c = combination_clause(f, combos.values(), step);
+        c.push_back(compare_holds(combos.total(), f.cmp_op()) ? x : -x);
         cnf_.add_clause(std::move(c), group, step);
-    }
-    for (const auto& values : fails) {
-        std::vector<Lit> c = combination_clause(f, values, step);
-        c.push_back(-x);
-        cnf_.add_clause(std::move(c), group, step);
-    }
+    } while (combos.next());
     return x;
 }
 

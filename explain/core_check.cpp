@@ -8,9 +8,9 @@ namespace gr1x {
 std::vector<bool> keep_vector(const std::vector<GroupRef>& groups, const CoreSet& core) {
     std::vector<bool> keep(groups.size(), false);
     for (size_t g = 0; g < groups.size(); ++g) {
-        const auto& list = groups[g].part == Part::SysGoals ? core.goals : core.safety;
-        keep[g] = groups[g].part == Part::SysInit ||
-                  std::find(list.begin(), list.end(), groups[g].index) != list.end();
+        const Part p = groups[g].part;
+        const auto& list = p == Part::SysGoals ? core.goals : p == Part::SysInit ? core.init : core.safety;
+        keep[g] = std::find(list.begin(), list.end(), groups[g].index) != list.end();
     }
     return keep;
 }
@@ -20,8 +20,18 @@ CoreSet core_of(const std::vector<GroupRef>& groups) {
     for (const auto& g : groups) {
         if (g.part == Part::SysTrans) c.safety.push_back(g.index);
         if (g.part == Part::SysGoals) c.goals.push_back(g.index);
+        if (g.part == Part::SysInit) c.init.push_back(g.index);
     }
     return c;
 }
+
+std::vector<uint32_t> user_initial_conditions(const Gr1Spec& spec) {
+    std::vector<uint32_t> out;
+    for (uint32_t k = 0; k < spec.part(Part::SysInit).size(); ++k)
+        if (spec.part(Part::SysInit)[k].provenance.origin == Origin::User) out.push_back(k);
+    return out;
+}
+
+size_t core_size(const CoreSet& core) { return core.safety.size() + core.init.size() + core.goals.size(); }
 
 }  // namespace gr1x

@@ -1,51 +1,53 @@
 #include "explain/deadlock_core.h"
 
 #include <algorithm>
-#include <filesystem>
+#include <numeric>
 #include <set>
 
-#include "encoder/dimacs.h"
 #include "encoder/mus.h"
 #include "encoder/unroll.h"
+#include "explain/query_dump.h"
 
 namespace gr1x {
 
-namespace {
-
-void dump(const ExplainOptions& o, const encoder::Cnf& cnf, const std::string& name,
-          const std::vector<encoder::GroupId>& groups) {
-    if (o.dump_cnf_dir.empty()) return;
-    std::filesystem::create_directories(o.dump_cnf_dir);
-    encoder::DimacsQuery q;
-    q.groups = groups;
-    q.comments.push_back("gr1x " + name);
-    encoder::write_dimacs((std::filesystem::path(o.dump_cnf_dir) / (name + ".cnf")).string(), cnf, q);
-}
-
-}  // namespace
-
-void explain_deadlocks(const Gr1Spec& spec, const Counterstrategy& cs, const ExplainOptions& options, Explanation& e) {
+void explain_deadlock_cases(const Gr1Spec& spec, const Counterstrategy& cs, const std::vector<uint32_t>& nodes,
+                            const std::optional<std::vector<uint32_t>>& within, const ExplainOptions& options,
+                            Explanation& e) {
     std::set<std::pair<Valuation, Valuation>> seen;
-    std::set<uint32_t> all;
-    for (const auto& node : cs.nodes) {
+    for (const uint32_t q : nodes) {
+        const CounterNode& node = cs.nodes.at(q);
         if (!node.deadlock || !seen.insert({node.state, node.input}).second) continue;
         if (e.deadlocks.size() >= options.max_deadlocks) {
             ++e.deadlocks_skipped;
             continue;
         }
         const encoder::Unrolling u = encoder::unroll_deadlock(spec, node.state, node.input);
-        const encoder::MusResult mus = encoder::group_mus(u.encoding.cnf());
+        encoder::MusOptions mo;
+        if (within) {
+            mo.groups.emplace();
+            for (const uint32_t c : *within)
+                if (u.group_of_conjunct.at(c) != encoder::kHard) mo.groups->push_back(u.group_of_conjunct[c]);
+        }
+        count_query(e, u.encoding.cnf().clauses().size());
+        const encoder::MusResult mus = encoder::group_mus(u.encoding.cnf(), mo);
         e.sat_calls += mus.sat_calls;
         if (!mus.unsat) {
             e.notes.push_back("a deadlock of the counterstrategy has a legal reply (internal inconsistency)");
             continue;
         }
-        dump(options, u.encoding.cnf(), "deadlock" + std::to_string(e.deadlocks.size()), mus.core);
+        dump_query(options, u.encoding.cnf(), "deadlock" + std::to_string(e.deadlocks.size()), mus.core);
         DeadlockCase d{node.state, node.input, encoder::conjuncts_of(u.encoding.cnf(), mus.core)};
         std::sort(d.safety.begin(), d.safety.end());
-        all.insert(d.safety.begin(), d.safety.end());
         e.deadlocks.push_back(std::move(d));
     }
+}
+
+void explain_deadlocks(const Gr1Spec& spec, const Counterstrategy& cs, const ExplainOptions& options, Explanation& e) {
+    std::vector<uint32_t> all_nodes(cs.nodes.size());
+    std::iota(all_nodes.begin(), all_nodes.end(), 0U);
+    explain_deadlock_cases(spec, cs, all_nodes, std::nullopt, options, e);
+    std::set<uint32_t> all;
+    for (const auto& d : e.deadlocks) all.insert(d.safety.begin(), d.safety.end());
     e.core.safety.assign(all.begin(), all.end());
 }
 

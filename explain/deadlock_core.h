@@ -2,12 +2,22 @@
 // of psi_dead names the system safeties that together forbid every reply.
 #pragma once
 
+#include <optional>
+
 #include "explain/explanation.h"
 
 namespace gr1x {
 
-// The deadlocks of `cs` (a counterstrategy of the safety game, whose every play ends in a
-// deadlock). Fills e.deadlocks, e.core.safety (the union), e.sat_calls.
+// The distinct deadlocks among `nodes` of `cs` (at most options.max_deadlocks explained,
+// the rest counted in e.deadlocks_skipped), each with a group-MUS of psi_dead among the
+// safety conjuncts `within` (default: all). Appends to e.deadlocks, adds to e.sat_calls.
+void explain_deadlock_cases(const Gr1Spec& spec, const Counterstrategy& cs, const std::vector<uint32_t>& nodes,
+                            const std::optional<std::vector<uint32_t>>& within, const ExplainOptions& options,
+                            Explanation& e);
+
+// Today's deadlock method (--unroll reactive or paper): the deadlocks of `cs` (a
+// counterstrategy of the safety game, whose every play ends in a deadlock). Fills
+// e.deadlocks, e.core.safety (the union), e.sat_calls.
 void explain_deadlocks(const Gr1Spec& spec, const Counterstrategy& cs, const ExplainOptions& options, Explanation& e);
 
 }  // namespace gr1x

@@ -1,6 +1,8 @@
 // The analysis pipeline: solve, diagnose, extract the core, verify it, minimize it.
 #include <algorithm>
+#include <chrono>
 
+#include "explain/closure_core.h"
 #include "explain/core_check.h"
 #include "explain/deadlock_core.h"
 #include "explain/explanation.h"
@@ -9,6 +11,10 @@
 namespace gr1x {
 
 namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
 
 SolveOptions oracle_options(const SolveOptions& o) {
     SolveOptions s;
@@ -45,7 +51,7 @@ MinimalCore trim(RealizabilityOracle& oracle, Explanation& e) {
     const MinimalCore m = minimize_core(oracle, keep_vector(oracle.groups(), e.core));
     e.verify_checks += m.realizability_checks;
     const CoreSet trimmed = core_of(m.core);
-    if (trimmed.safety.size() + trimmed.goals.size() < e.core.safety.size() + e.core.goals.size())
+    if (core_size(trimmed) < core_size(e.core))
         e.notes.push_back(
             "realizability checks removed sentences of the SAT core that only closed escapes the "
             "counterstrategy never needs");
@@ -53,10 +59,60 @@ MinimalCore trim(RealizabilityOracle& oracle, Explanation& e) {
     return m;
 }
 
+// The counterstrategy of the safety game (goals dropped): without goals the environment
+// wins only by forcing a deadlock, so every play of it leads into one.
+std::optional<Counterstrategy> safety_counterstrategy(const Gr1Spec& spec, const ExplainOptions& options) {
+    Gr1Spec safety = spec;
+    safety.part(Part::EnvGoals).clear();
+    safety.part(Part::SysGoals).clear();
+    SolveOptions so = oracle_options(options.solve);
+    so.init = options.solve.init;
+    so.counterstrategy = true;
+    return solve(safety, so).counterstrategy;
+}
+
+// The SAT core of a deadlock or livelock by the chosen method; sets e.method and, for the
+// unrollings (which verify as they deepen), e.verified.
+void find_sat_core(const Gr1Spec& spec, InitSemantics init, const ExplainOptions& options, Explanation& e) {
+    const Diagnosis& d = *e.result.diagnosis;
+    const bool closure = options.unroll == UnrollMethod::Closure;
+    if (d.failure == Failure::Deadlock) {
+        e.method = "deadlock";
+        const std::optional<Counterstrategy> cs = safety_counterstrategy(spec, options);
+        if (!cs) return;
+        if (closure) {
+            explain_by_closure(spec, *cs, init, options, e);
+            return;
+        }
+        explain_deadlocks(spec, *cs, options, e);
+        if (init == InitSemantics::EnvAllSysExists) e.core.init = user_initial_conditions(spec);
+        ++e.verify_checks;
+        e.verified = core_is_unrealizable(spec, e.core, options.solve);
+        if (!e.verified) e.notes.push_back("the deadlock sentences alone are realizable: the trap needs more");
+        return;
+    }
+    if (closure) {
+        e.method = "closure";
+        explain_by_closure(spec, *e.result.counterstrategy, init, options, e);
+        return;
+    }
+    e.method = options.unroll == UnrollMethod::Reactive ? "reactive" : "paper";
+    explain_livelock(spec, options, e);
+}
+
+// The labelled arena of the core's subsets holds at most this many times the states of the
+// whole spec's arena (beyond, checks rebuild the arena each time).
+constexpr uint64_t kFocusStatesFactor = 16;
+
 }  // namespace
 
+void count_query(Explanation& e, uint64_t clauses) {
+    e.stats.clauses += clauses;
+    e.stats.largest_query = std::max(e.stats.largest_query, clauses);
+}
+
 bool core_is_unrealizable(const Gr1Spec& spec, const CoreSet& core, const SolveOptions& options) {
-    const auto groups = guarantee_groups(spec, spec.init);
+    const auto groups = guarantee_groups(spec, options.init.value_or(spec.init));
     return !solve(restrict_guarantees(spec, groups, keep_vector(groups, core)), oracle_options(options)).realizable;
 }
 
@@ -67,33 +123,35 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options) {
     so.diagnose = true;
     e.result = solve(spec, so);
     if (e.result.realizable) return e;
-    const Diagnosis& d = *e.result.diagnosis;
-    if (options.coarse) e.coarse = coarse_core(spec, d);
-    if (d.failure == Failure::Deadlock) {
-        e.method = "deadlock";
-        // Without goals the environment wins only by forcing a deadlock: its counterstrategy
-        // there leads every play into one.
-        Gr1Spec safety = spec;
-        safety.part(Part::EnvGoals).clear();
-        safety.part(Part::SysGoals).clear();
-        SolveOptions so_safety = oracle_options(options.solve);
-        so_safety.counterstrategy = true;
-        const SolveResult r = solve(safety, so_safety);
-        if (r.counterstrategy) explain_deadlocks(spec, *r.counterstrategy, options, e);
-        ++e.verify_checks;
-        e.verified = core_is_unrealizable(spec, e.core, options.solve);
-        if (!e.verified) e.notes.push_back("the deadlock sentences alone are realizable: the trap needs more");
-    } else {
-        e.method = options.unroll == UnrollMethod::Reactive ? "reactive" : "paper";
-        explain_livelock(spec, options, e);
-    }
+    const InitSemantics init = options.solve.init.value_or(spec.init);
+    if (options.coarse) e.coarse = coarse_core(spec, *e.result.diagnosis);
+    auto t0 = std::chrono::steady_clock::now();
+    find_sat_core(spec, init, options, e);
+    e.stats.core_seconds = seconds_since(t0);
     e.sat_core = e.core;
+    t0 = std::chrono::steady_clock::now();
     // One memo for every realizability question below: later searches reuse earlier answers.
-    RealizabilityOracle oracle(spec, guarantee_groups(spec, spec.init), oracle_options(options.solve));
+    SolveOptions oo = oracle_options(options.solve);
+    oo.init = init;
+    RealizabilityOracle oracle(spec, guarantee_groups(spec, init), oo);
+    const std::vector<bool> all(oracle.groups().size(), true);
+    oracle.record(all, false);
+    const uint64_t focus_states = kFocusStatesFactor * std::max<uint64_t>(e.result.stats.states, 1U << 12);
+    const bool closure = options.unroll == UnrollMethod::Closure;
+    const std::vector<bool> seed = keep_vector(oracle.groups(), e.core);
+    if (closure) {
+        // The closure's core is unrealizable by construction; one check confirms it.
+        if (!oracle.focus(seed, focus_states)) e.notes.push_back("the core's arena is too large to label");
+        ++e.verify_checks;
+        e.verified = !oracle.realizable(seed);
+        if (!e.verified) e.notes.push_back("the closure's core is realizable (internal inconsistency)");
+    }
     if (!e.verified) {
         e.notes.push_back("falling back to minimization by realizability over every guarantee");
+        oracle.focus(all, focus_states);
         fall_back_to_realizability(oracle, e);
     } else {
+        if (!closure) oracle.focus(seed, focus_states);
         const MinimalCore trimmed = trim(oracle, e);
         if (options.minimize && options.minimize_method == MinimizeMethod::Deletion) {
             e.minimal = trimmed;
@@ -102,7 +160,12 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options) {
     }
     if (options.minimize && !e.minimal)
         e.minimal = minimize_core(oracle, keep_vector(oracle.groups(), e.sat_core), options.minimize_method);
-    if (options.all_cores > 0) e.all_cores = enumerate_cores(oracle, options.all_cores);
+    if (options.all_cores > 0) {
+        oracle.focus(all, focus_states);
+        e.all_cores = enumerate_cores(oracle, options.all_cores);
+    }
+    e.stats.check_seconds = seconds_since(t0);
+    e.stats.arena_builds = oracle.arena_builds();
     e.explained = true;
     return e;
 }

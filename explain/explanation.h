@@ -14,12 +14,14 @@
 
 namespace gr1x {
 
-enum class UnrollMethod : uint8_t { Reactive, Paper };
+// How a core is found: the closure of the counterstrategy (one step, the default), or a
+// livelock unrolling deepened until the core verifies (the reactive one or the paper's).
+enum class UnrollMethod : uint8_t { Closure, Reactive, Paper };
 
 struct ExplainOptions {
     SolveOptions solve;  // limits and progress
-    UnrollMethod unroll = UnrollMethod::Reactive;
-    std::optional<uint32_t> depth;  // fixed unrolling depth (default: deepen until verified)
+    UnrollMethod unroll = UnrollMethod::Closure;
+    std::optional<uint32_t> depth;  // reactive, paper: fixed unrolling depth (default: deepen until verified)
     uint32_t max_depth = 64;        // deepening stops here (and at the counterstrategy's size)
     bool minimize = false;          // realizability-minimal core, seeded by the SAT core
     MinimizeMethod minimize_method = MinimizeMethod::Deletion;
@@ -29,10 +31,13 @@ struct ExplainOptions {
     uint32_t max_deadlocks = 64;  // distinct deadlocks explained at most (the rest are counted)
 };
 
-// The guarantees an explanation names: system safety conjuncts and system goals, by index.
+// The guarantees an explanation names: system safety conjuncts, initial conditions and
+// goals, by index. Under `all` every initial condition is fixed context and `init` is not
+// read; under env-all-sys-exists `init` lists the system initial conditions the core needs.
 struct CoreSet {
     std::vector<uint32_t> safety;  // indices in SysTrans (user sentences and topology)
     std::vector<uint32_t> goals;   // indices in SysGoals
+    std::vector<uint32_t> init;    // indices in SysInit
 };
 
 // One deadlock (state, input) and the safety conjuncts that forbid every reply there.
@@ -42,13 +47,22 @@ struct DeadlockCase {
     std::vector<uint32_t> safety;
 };
 
+// Where an explanation's time went (the --stats line of explain).
+struct ExplainStats {
+    double core_seconds = 0;   // finding the SAT core (queries built and their group-MUS)
+    double check_seconds = 0;  // realizability checks: verification, trimming, minimization
+    uint64_t clauses = 0;      // clauses of every SAT query built, summed
+    uint64_t largest_query = 0;  // clauses of the largest one
+    uint32_t arena_builds = 0;   // arenas the checks built (a labelled arena counts once)
+};
+
 struct Explanation {
     SolveResult result;      // verdict, diagnosis, counterstrategy
     bool explained = false;  // an unrealizable spec with a core
-    std::string method;      // "deadlock", "reactive", "paper" or "realizability"
+    std::string method;      // "deadlock", "closure", "reactive", "paper" or "realizability"
     CoreSet core;            // verified, then trimmed by realizability
     CoreSet sat_core;        // what the group-MUS of the unrolling named
-    uint32_t depth = 0;      // livelock: the unrolling depth that verified
+    uint32_t depth = 0;      // the unrolling depth that verified (1 for a closure)
     bool verified = false;   // phi_e -> (core + fixed context) is unrealizable
     uint64_t sat_calls = 0;
     uint32_t verify_checks = 0;  // realizability checks spent verifying
@@ -60,11 +74,16 @@ struct Explanation {
     std::optional<CoreEnumeration> all_cores;  // --all-cores
     std::optional<CoreSet> coarse;             // --coarse
     std::vector<std::string> notes;            // what was tried and did not work
+    ExplainStats stats;
 };
+
+// Counts a SAT query of `clauses` clauses in e.stats.
+void count_query(Explanation& e, uint64_t clauses);
 
 Explanation explain(const Gr1Spec& spec, const ExplainOptions& options);
 
-// Is phi_e -> (the core's guarantees + topology + initial conditions) unrealizable?
+// Is phi_e -> (the core's guarantees + topology + the initial conditions: all of them
+// under `all`, the core's under env-all-sys-exists) unrealizable?
 bool core_is_unrealizable(const Gr1Spec& spec, const CoreSet& core, const SolveOptions& options);
 
 }  // namespace gr1x

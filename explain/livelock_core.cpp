@@ -1,11 +1,11 @@
 #include "explain/livelock_core.h"
 
 #include <algorithm>
-#include <filesystem>
 #include <set>
 
-#include "encoder/dimacs.h"
 #include "encoder/mus.h"
+#include "explain/core_check.h"
+#include "explain/query_dump.h"
 #include "encoder/unroll_paper.h"
 #include "encoder/unroll_reactive.h"
 #include "graph/preventing_cycles.h"
@@ -54,13 +54,6 @@ std::vector<Trap> find_traps(const Counterstrategy& cs, std::optional<uint32_t> 
     return {};
 }
 
-void dump(const ExplainOptions& o, const encoder::Cnf& cnf, const std::string& name) {
-    if (o.dump_cnf_dir.empty()) return;
-    std::filesystem::create_directories(o.dump_cnf_dir);
-    encoder::DimacsQuery q;
-    q.comments.push_back("gr1x " + name + " (all groups)");
-    encoder::write_dimacs((std::filesystem::path(o.dump_cnf_dir) / (name + ".cnf")).string(), cnf, q);
-}
 
 // The union of the MUS of every trap at depth d; false when some query was satisfiable.
 bool cores_at(const Gr1Spec& spec, const ExplainOptions& o, const Counterstrategy& cs, const std::vector<Trap>& traps,
@@ -71,7 +64,8 @@ bool cores_at(const Gr1Spec& spec, const ExplainOptions& o, const Counterstrateg
             o.unroll == UnrollMethod::Reactive
                 ? encoder::unroll_reactive(spec, cs, {trap.with_exits, trap.nodes, trap.goal, d}).unrolling
                 : encoder::unroll_paper(spec, cs, trap.walk, trap.goal, d);
-        dump(o, u.encoding.cnf(), "livelock_trap" + std::to_string(t) + "_depth" + std::to_string(d));
+        dump_query(o, u.encoding.cnf(), "livelock_trap" + std::to_string(t) + "_depth" + std::to_string(d));
+        count_query(e, u.encoding.cnf().clauses().size());
         const encoder::MusResult mus = encoder::group_mus(u.encoding.cnf());
         e.sat_calls += mus.sat_calls;
         if (!mus.unsat) return false;
@@ -95,6 +89,10 @@ bool explain_livelock(const Gr1Spec& spec, const ExplainOptions& options, Explan
     const uint32_t bound =
         std::min<uint32_t>(options.max_depth, std::max<uint32_t>(1, static_cast<uint32_t>(cs.nodes.size())));
     uint32_t d = options.depth.value_or(std::min(start_depth(spec), bound));
+    // Under env-all-sys-exists the initial conditions start in the core (trimmed later).
+    const std::vector<uint32_t> initial = options.solve.init.value_or(spec.init) == InitSemantics::EnvAllSysExists
+                                              ? user_initial_conditions(spec)
+                                              : std::vector<uint32_t>{};
     for (;;) {
         if (options.solve.progress)  // the core search, on the progress line of long runs
             options.solve.progress(Progress{"core depth " + std::to_string(d), cs.nodes.size(), 0, 0});
@@ -103,7 +101,7 @@ bool explain_livelock(const Gr1Spec& spec, const ExplainOptions& options, Explan
         if (!unsat) {
             e.notes.push_back("depth " + std::to_string(d) + ": the unrolling is satisfiable (the robot escapes it)");
         } else {
-            CoreSet core{{safety.begin(), safety.end()}, {*e.goal}};
+            CoreSet core{{safety.begin(), safety.end()}, {*e.goal}, initial};
             ++e.verify_checks;
             if (core_is_unrealizable(spec, core, options.solve)) {
                 e.core = std::move(core);
@@ -112,7 +110,7 @@ bool explain_livelock(const Gr1Spec& spec, const ExplainOptions& options, Explan
                 return true;
             }
             e.notes.push_back("depth " + std::to_string(d) + ": the core found is realizable without the rest");
-            if (!e.verified && e.core.safety.empty()) e.core = CoreSet{{safety.begin(), safety.end()}, {*e.goal}};
+            if (!e.verified && e.core.safety.empty()) e.core = CoreSet{{safety.begin(), safety.end()}, {*e.goal}, initial};
         }
         if (options.depth || d >= bound) return false;
         d = std::min(bound, d + std::max(1U, d / 2));

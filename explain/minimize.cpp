@@ -51,9 +51,64 @@ bool RealizabilityOracle::realizable(const std::vector<bool>& keep) {
     for (const auto& u : unrealizable_sets_)
         if (subset(u, keep)) return false;
     ++checks_;
-    const bool result = solve(restrict_guarantees(spec_, groups_, keep), options_).realizable;
-    (result ? realizable_sets_ : unrealizable_sets_).push_back(keep);
+    bool result = false;
+    if (in_focus(keep)) {
+        KeptConjuncts k;
+        for (size_t d = 0; d < label_group_.size(); ++d) {
+            const GroupRef& g = groups_[label_group_[d]];
+            auto& flags = g.part == Part::SysTrans ? k.sys_trans : g.part == Part::SysInit ? k.sys_init : k.sys_goals;
+            flags.push_back(keep[label_group_[d]]);
+        }
+        result = labelled_->realizable(k, options_.init.value_or(spec_.init));
+    } else {
+        result = solve_directly(keep);
+    }
+    record(keep, result);
     return result;
+}
+
+bool RealizabilityOracle::solve_directly(const std::vector<bool>& keep) {
+    ++arena_builds_;
+    return solve(restrict_guarantees(spec_, groups_, keep), options_).realizable;
+}
+
+void RealizabilityOracle::record(const std::vector<bool>& keep, bool realizable) {
+    (realizable ? realizable_sets_ : unrealizable_sets_).push_back(keep);
+}
+
+bool RealizabilityOracle::in_focus(const std::vector<bool>& keep) const {
+    return labelled_ && subset(keep, universe_);
+}
+
+bool RealizabilityOracle::focus(const std::vector<bool>& universe, uint64_t max_states) {
+    labelled_.reset();
+    universe_ = universe;
+    label_group_.clear();
+    // The spec without the groups outside the universe; the universe's groups are its
+    // droppable conjuncts, at their indices after the removal.
+    const Gr1Spec base = restrict_guarantees(spec_, groups_, universe);
+    DroppableConjuncts d;
+    for (const Part p : {Part::SysTrans, Part::SysInit, Part::SysGoals}) {
+        auto& list = p == Part::SysTrans ? d.sys_trans : p == Part::SysInit ? d.sys_init : d.sys_goals;
+        for (size_t g = 0; g < groups_.size(); ++g) {
+            if (groups_[g].part != p || !universe[g]) continue;
+            uint32_t removed_before = 0;
+            for (size_t h = 0; h < groups_.size(); ++h)
+                removed_before += groups_[h].part == p && !universe[h] && groups_[h].index < groups_[g].index ? 1 : 0;
+            list.push_back(groups_[g].index - removed_before);
+            label_group_.push_back(g);
+        }
+    }
+    try {
+        ++arena_builds_;
+        labelled_.emplace(base, std::move(d),
+                          ArenaLimits{std::min(max_states, options_.max_states), options_.max_memory_bytes,
+                                      options_.progress});
+    } catch (const ResourceLimit&) {
+        label_group_.clear();
+        return false;
+    }
+    return true;
 }
 
 namespace {

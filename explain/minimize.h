@@ -7,9 +7,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <set>
 #include <vector>
 
+#include "solver/labelled_arena.h"
 #include "solver/solve.h"
 #include "spec/gr1_spec.h"
 
@@ -29,22 +31,37 @@ std::vector<GroupRef> guarantee_groups(const Gr1Spec& spec, InitSemantics init);
 // The spec with only the `keep` guarantees among `groups` (the fixed ones all stay).
 Gr1Spec restrict_guarantees(const Gr1Spec& spec, const std::vector<GroupRef>& groups, const std::vector<bool>& keep);
 
-// Realizability of subsets of `groups`, memoized.
+// Realizability of subsets of `groups`, memoized. After focus(), the subsets of the focus
+// are checked on one labelled arena (solver/labelled_arena.h): a fixpoint each, not a rebuild.
 class RealizabilityOracle {
 public:
     RealizabilityOracle(const Gr1Spec& spec, std::vector<GroupRef> groups, SolveOptions options);
     // Is the spec restricted to `keep` realizable?
     bool realizable(const std::vector<bool>& keep);
+    // Records an answer known otherwise (e.g. the whole spec, already solved).
+    void record(const std::vector<bool>& keep, bool realizable);
+    // Builds the labelled arena for the subsets of `universe` (the groups outside it
+    // dropped); later checks of such subsets use it. Returns false, and checks keep
+    // rebuilding, when that arena would exceed `max_states` or the memory limit.
+    bool focus(const std::vector<bool>& universe, uint64_t max_states);
     [[nodiscard]] uint32_t checks() const { return checks_; }  // solver calls made
+    [[nodiscard]] uint32_t arena_builds() const { return arena_builds_; }
     [[nodiscard]] const std::vector<GroupRef>& groups() const { return groups_; }
     [[nodiscard]] const SolveOptions& options() const { return options_; }
 
 private:
+    [[nodiscard]] bool in_focus(const std::vector<bool>& keep) const;
+    [[nodiscard]] bool solve_directly(const std::vector<bool>& keep);
+
     const Gr1Spec& spec_;
     std::vector<GroupRef> groups_;
     SolveOptions options_;
     std::vector<std::vector<bool>> realizable_sets_, unrealizable_sets_;
     uint32_t checks_ = 0;
+    uint32_t arena_builds_ = 0;
+    std::vector<bool> universe_;
+    std::optional<LabelledArena> labelled_;
+    std::vector<size_t> label_group_;  // per droppable entry (sys_trans, sys_init, sys_goals order): its group
 };
 
 enum class MinimizeMethod : uint8_t {

@@ -25,10 +25,11 @@ namespace {
 
 bool contains(const std::vector<uint32_t>& v, uint32_t x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 
-LineRole role_of(Part p, uint32_t index, const CoreSet& core) {
+// Initial conditions are context: all of them under `all`, the core's under env-all-sys-exists.
+LineRole role_of(const Gr1Spec& spec, Part p, uint32_t index, const CoreSet& core) {
     if (p == Part::SysTrans && contains(core.safety, index)) return LineRole::Core;
     if (p == Part::SysGoals && contains(core.goals, index)) return LineRole::Goal;
-    if (p == Part::SysInit) return LineRole::Context;
+    if (p == Part::SysInit && (spec.init == InitSemantics::All || contains(core.init, index))) return LineRole::Context;
     if (is_env(p)) return LineRole::Assumption;
     return LineRole::NotInvolved;
 }
@@ -98,7 +99,7 @@ std::vector<MarkedLine> marked_lines(const Gr1Spec& spec, const CoreSet& core) {
         for (uint32_t k = 0; k < spec.part(p).size(); ++k) {
             const auto& pr = spec.part(p)[k].provenance;
             if (pr.origin != Origin::User || pr.pos.line == 0) continue;
-            const LineRole r = role_of(p, k, core);
+            const LineRole r = role_of(spec, p, k, core);
             auto [it, inserted] = by_line.try_emplace(pr.pos.line, MarkedLine{pr.pos.line, pr.sentence, p, r});
             if (!inserted && strength(r) > strength(it->second.role)) it->second.role = r, it->second.part = p;
         }

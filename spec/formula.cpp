@@ -191,6 +191,48 @@ bool operator==(const Formula& a, const Formula& b) {
     }
 }
 
+Formula partially_evaluate(const Formula& f, const std::function<std::optional<int32_t>(VarRef)>& known) {
+    auto kids = [&] {
+        std::vector<Formula> cs;
+        for (const auto& c : f.children()) cs.push_back(partially_evaluate(c, known));
+        return cs;
+    };
+    switch (f.kind()) {
+        case Kind::Const: return f;
+        case Kind::Atom: {
+            const auto v = known(f.var());
+            return v ? Formula::constant(*v != 0) : f;
+        }
+        case Kind::Cmp: {
+            LinearSum s;
+            s.constant = f.sum().constant;
+            for (const auto& [ref, c] : f.sum().terms) {
+                if (const auto v = known(ref))
+                    s.constant += int64_t{c} * *v;
+                else
+                    s.terms.emplace_back(ref, c);
+            }
+            return Formula::compare(s, f.cmp_op(), LinearSum::of(int64_t{0}));
+        }
+        case Kind::Not: return Formula::negate(partially_evaluate(f.children()[0], known));
+        case Kind::And: return Formula::conj(kids());
+        case Kind::Or: return Formula::disj(kids());
+        case Kind::Implies: {
+            auto cs = kids();
+            return Formula::implies(std::move(cs[0]), std::move(cs[1]));
+        }
+        case Kind::Iff: {
+            auto cs = kids();
+            return Formula::iff(std::move(cs[0]), std::move(cs[1]));
+        }
+        case Kind::Xor: {
+            auto cs = kids();
+            return Formula::exclusive_or(std::move(cs[0]), std::move(cs[1]));
+        }
+    }
+    return f;
+}
+
 Formula operator!(Formula f) { return Formula::negate(std::move(f)); }
 Formula operator&(Formula a, Formula b) { return Formula::conj({std::move(a), std::move(b)}); }
 Formula operator|(Formula a, Formula b) { return Formula::disj({std::move(a), std::move(b)}); }

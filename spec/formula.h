@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <memory>
 #include <span>
 #include <string>
@@ -108,6 +109,10 @@ Formula operator|(Formula a, Formula b);
 // Infix text in structuredslugs syntax: `!`, `&`, `|`, `->`, `<->`, `^`, postfix `'` for
 // next, `x = 3`, `region = porch` (enum labels), `y' = y + x'`.
 std::string to_string(const Formula& f, const std::vector<Variable>& vars);
+
+// `f` with every reference that `known` gives a value for replaced by that value, the
+// constants folded (a result that reads no reference is TRUE or FALSE).
+Formula partially_evaluate(const Formula& f, const std::function<std::optional<int32_t>(VarRef)>& known);
 
 // Evaluate under a total valuation: value(VarRef) -> int32_t.
 template <class V>

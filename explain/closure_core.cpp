@@ -1,0 +1,137 @@
+#include "explain/closure_core.h"
+
+#include <algorithm>
+#include <set>
+
+#include "encoder/mus.h"
+#include "encoder/sat.h"
+#include "encoder/unroll_closure.h"
+#include "explain/deadlock_core.h"
+#include "explain/query_dump.h"
+#include "graph/preventing_cycles.h"
+#include "graph/strategy_graph.h"
+
+namespace gr1x {
+
+namespace {
+
+constexpr size_t kStartsCompared = 16;       // `all`: losing initial nodes whose reachable parts are compared
+constexpr uint32_t kInputsTried = 1U << 12;  // inputs tried when looking for one with no allowed start
+
+// `all`: the losing initial node with the fewest reachable nodes (fewer nodes to close,
+// fewer sentences), among the first few.
+std::vector<uint32_t> smallest_start(const Counterstrategy& cs, const NodeGraph& g) {
+    std::vector<uint32_t> best;
+    for (size_t k = 0; k < cs.initial.size() && k < kStartsCompared; ++k) {
+        std::vector<uint32_t> r = reachable_nodes(g, {cs.initial[k]});
+        if (best.empty() || r.size() < best.size()) best = std::move(r);
+    }
+    return best;
+}
+
+// An input x with theta_e(x) that theta_s allows no start for (env-all-sys-exists: the
+// environment wins at once), by SAT over the initial conditions; none when not found
+// among the first kInputsTried inputs.
+std::optional<Valuation> input_without_start(const Gr1Spec& spec) {
+    encoder::Encoding env(spec.variables);
+    encoder::Encoding both(spec.variables);
+    for (const auto& c : spec.part(Part::EnvInit)) {
+        env.add(c.formula, 0);
+        both.add(c.formula, 0);
+    }
+    for (const auto& c : spec.part(Part::SysInit)) both.add(c.formula, 0);
+    env.ensure_step(0);
+    both.ensure_step(0);
+    encoder::SatSolver inputs = encoder::make_solver(env.cnf());
+    encoder::SatSolver starts = encoder::make_solver(both.cnf());
+    const auto xs = encoder::variables_of(spec.variables, Player::Env);
+    for (uint32_t k = 0; k < kInputsTried && inputs.solve(); ++k) {
+        const Valuation x = env.decode(inputs, 0);
+        std::vector<encoder::Lit> fixed, block;
+        for (const uint32_t v : xs) {
+            fixed.push_back(both.value_literal(v, x[v], 0));
+            block.push_back(-env.value_literal(v, x[v], 0));
+        }
+        if (!starts.solve(fixed)) return x;
+        inputs.add_clause(block);
+    }
+    return std::nullopt;
+}
+
+// The nodes on cycles (non-trivial strong components) of the subgraph induced by `nodes`.
+std::vector<uint32_t> cycle_nodes(const Counterstrategy& cs, const NodeGraph& g, const std::vector<uint32_t>& nodes) {
+    std::vector<uint32_t> out;
+    for (const auto& c : strong_components_within(g, nodes)) {
+        const auto& succ = cs.nodes[c.front()].successors;
+        if (c.size() > 1 || std::find(succ.begin(), succ.end(), c.front()) != succ.end())
+            out.insert(out.end(), c.begin(), c.end());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+}  // namespace
+
+bool explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs, InitSemantics init,
+                        const ExplainOptions& options, Explanation& e) {
+    const NodeGraph g = counterstrategy_graph(cs);
+    encoder::ClosureQuery query;
+    if (init == InitSemantics::All) {
+        query.nodes = smallest_start(cs, g);
+    } else {
+        query.initial = cs.initial;
+        query.nodes = reachable_nodes(g, cs.initial);
+        if (!cs.initial.empty()) {
+            query.initial_input = cs.nodes[cs.initial.front()].state;
+        } else {
+            query.initial_input = input_without_start(spec);
+        }
+    }
+    if (query.nodes.empty() && !query.initial_input) {
+        e.notes.push_back("the counterstrategy has no start to close");
+        return false;
+    }
+    // The map is fixed context: its conjuncts are hard here (the user part of the MUS is the
+    // same, minimal given the whole map, without one SAT call per region of a large trap).
+    // The deadlock witnesses below still name the adjacencies they rely on.
+    encoder::UnrollOptions uo;
+    uo.hard_origins = {Origin::Topology};
+    const encoder::ClosureUnrolling u = encoder::unroll_closure(spec, cs, query, uo);
+    const encoder::Cnf& cnf = u.unrolling.encoding.cnf();
+    count_query(e, cnf.clauses().size());
+    encoder::MusOptions mo;  // the query is one case per node (and the initial world)
+    mo.cases = u.node_lit;
+    std::sort(mo.cases.begin(), mo.cases.end());
+    mo.cases.erase(std::unique(mo.cases.begin(), mo.cases.end()), mo.cases.end());
+    if (u.init_world != 0) mo.cases.push_back(u.init_world);
+    const encoder::MusResult mus = encoder::group_mus(cnf, mo);
+    e.sat_calls += mus.sat_calls;
+    e.depth = 1;
+    if (!mus.unsat) {
+        e.notes.push_back("the counterstrategy does not cover a legal reply (internal inconsistency)");
+        return false;
+    }
+    dump_query(options, cnf, "closure", mus.core);
+    CoreSet core;
+    for (const encoder::GroupId id : mus.core) {
+        const encoder::Group& group = cnf.group(id);
+        (group.provenance.part == Part::SysInit ? core.init : core.safety).push_back(group.conjunct);
+    }
+    // The goals the counterstrategy keeps false on the cycles its plays end in.
+    e.trap_nodes = cycle_nodes(cs, g, query.nodes);
+    std::set<uint32_t> goals;
+    if (!spec.part(Part::SysGoals).empty())
+        for (const uint32_t q : e.trap_nodes) goals.insert(cs.nodes[q].sys_goal);
+    core.goals.assign(goals.begin(), goals.end());
+    const auto& culprit = e.result.diagnosis ? e.result.diagnosis->culprit_goal : std::nullopt;
+    if (!goals.empty()) e.goal = culprit && goals.count(*culprit) ? *culprit : *goals.begin();
+    for (auto* list : {&core.safety, &core.init}) std::sort(list->begin(), list->end());
+    std::vector<uint32_t> within = core.safety;
+    for (uint32_t c = 0; c < spec.part(Part::SysTrans).size(); ++c)
+        if (spec.part(Part::SysTrans)[c].provenance.origin == Origin::Topology) within.push_back(c);
+    explain_deadlock_cases(spec, cs, query.nodes, within, options, e);
+    e.core = std::move(core);
+    return true;
+}
+
+}  // namespace gr1x

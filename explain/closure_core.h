@@ -1,0 +1,25 @@
+// Closure cores (the default method, for deadlocks and livelocks alike): the group-MUS of
+// the closure query (encoder/unroll_closure.h) over every counterstrategy node reachable
+// from the start, with the system goals the counterstrategy keeps false on its cycles.
+// Under those sentences the environment's plays from the start are exactly the
+// counterstrategy's, so the core is unrealizable by construction (the pipeline still
+// verifies it by realizability); the cost follows the counterstrategy's nodes, not a depth.
+// The path by which the environment forces the robot into a trap or a deadlock is part of
+// what is closed, so the sentences that keep the robot on it are in the core.
+#pragma once
+
+#include "explain/explanation.h"
+
+namespace gr1x {
+
+// The start closed: under `all` the losing initial node with the fewest reachable nodes;
+// under env-all-sys-exists every initial node (one input x0), and then the system's
+// initial conditions take part in the core. Fills e.core (safety, init, goals), e.depth
+// (1), e.sat_calls, e.goal and e.trap_nodes (the nodes on cycles), e.deadlocks (each
+// reachable deadlock with the core's safeties that forbid every reply there, at most
+// options.max_deadlocks) and e.deadlocks_skipped. Returns false when the query is
+// satisfiable (the counterstrategy does not cover a legal reply: an internal error, noted).
+bool explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs, InitSemantics init,
+                        const ExplainOptions& options, Explanation& e);
+
+}  // namespace gr1x

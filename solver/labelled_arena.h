@@ -1,0 +1,62 @@
+// One arena for a family of specifications that differ only in which of some system
+// guarantees they keep (the realizability checks of core minimization). It is built once
+// from the specification without those guarantees; each edge is labelled with the
+// droppable safety conjuncts it violates and each initial state with the droppable
+// initial conjuncts it violates. The arena of a subset is a filter of it (the edges and
+// starts that violate no kept conjunct, the kept goals), so a check costs a fixpoint, not
+// a rebuild. The filtered arena keeps only the states reachable from its starts: it is the
+// arena build_arena() would give for that spec, up to the numbering of states.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "solver/arena.h"
+#include "solver/bitset.h"
+#include "spec/gr1_spec.h"
+
+namespace gr1x {
+
+// Conjuncts of a specification, by index within their part.
+struct DroppableConjuncts {
+    std::vector<uint32_t> sys_trans;
+    std::vector<uint32_t> sys_init;
+    std::vector<uint32_t> sys_goals;
+};
+
+// Which droppable conjuncts a specification of the family keeps: one flag per entry of
+// each list of DroppableConjuncts, in the same order.
+struct KeptConjuncts {
+    std::vector<bool> sys_trans;
+    std::vector<bool> sys_init;
+    std::vector<bool> sys_goals;
+};
+
+class LabelledArena {
+public:
+    // Throws ResourceLimit when a limit is reached, std::out_of_range on an unknown index.
+    LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, const ArenaLimits& limits);
+
+    // The arena of the spec keeping, of the droppable conjuncts, exactly those of `keep`
+    // (every other conjunct of the spec is kept). Throws std::invalid_argument when `keep`
+    // does not match.
+    [[nodiscard]] Arena restrict(const KeptConjuncts& keep) const;
+    // Is that spec realizable under `init`?
+    [[nodiscard]] bool realizable(const KeptConjuncts& keep, InitSemantics init) const;
+
+    [[nodiscard]] const Arena& base() const { return base_; }
+    [[nodiscard]] const DroppableConjuncts& droppable() const { return droppable_; }
+
+private:
+    [[nodiscard]] Bitset allowed_edges(const std::vector<bool>& keep) const;
+    [[nodiscard]] std::vector<Bitset> kept_goals(const std::vector<bool>& keep) const;
+    [[nodiscard]] Bitset starts(const std::vector<bool>& keep) const;
+
+    DroppableConjuncts droppable_;
+    Arena base_;
+    std::vector<Bitset> satisfies_;      // per droppable safety: the edges satisfying it
+    std::vector<Bitset> init_satisfies_;  // per droppable initial conjunct: the states satisfying it
+    uint32_t num_goals_ = 0;             // SysGoals of the spec (base_ labels every one)
+};
+
+}  // namespace gr1x
