@@ -18,6 +18,18 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 // Does the set `w` (a superset of, or exactly, the winning region) satisfy the initial
 // condition under `init`?
 
+// The arena with the goals of what failed (SolveOptions::counterstrategy_for_failure).
+Arena arena_of_failure(const Arena& arena, const Diagnosis& d) {
+    Arena a = arena;
+    if (d.failure == Failure::Deadlock) {
+        a.env_goals.assign(1, Bitset(a.num_edges(), true));
+        a.sys_goals.assign(1, Bitset(a.num_edges(), true));
+    } else if (d.culprit_goal) {
+        a.sys_goals.resize(*d.culprit_goal + 1);
+    }
+    return a;
+}
+
 SolveCounts count(const Arena& a, const Bitset& w, bool exact) {
     SolveCounts c;
     c.reachable = a.num_states();
@@ -68,12 +80,16 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options) {
         if (options.progress) options.progress(Progress{"strategy", arena.num_states(), arena.num_edges(), 0});
         result.strategy = build_strategy(arena, fp, init);
     }
+    if (options.diagnose) result.diagnosis = diagnose(spec, arena, init, result.realizable);
     if (!result.realizable && options.counterstrategy) {
         if (options.progress) options.progress(Progress{"counterstrategy", arena.num_states(), arena.num_edges(), 0});
-        const EnvFixpoint efp = solve_env_fixpoint(arena, true);
-        result.counterstrategy = build_counterstrategy(arena, efp, init);
+        if (options.counterstrategy_for_failure && result.diagnosis) {
+            const Arena failed = arena_of_failure(arena, *result.diagnosis);
+            result.counterstrategy = build_counterstrategy(failed, solve_env_fixpoint(failed, true), init);
+        } else {
+            result.counterstrategy = build_counterstrategy(arena, solve_env_fixpoint(arena, true), init);
+        }
     }
-    if (options.diagnose) result.diagnosis = diagnose(spec, arena, init, result.realizable);
     result.stats.extraction_seconds = seconds_since(t0);
     return result;
 }

@@ -15,13 +15,18 @@
 namespace gr1x {
 
 struct SolveOptions {
-    std::optional<InitSemantics> init;          // default: the spec's own
-    uint64_t max_states = 20'000'000;           // ResourceLimit beyond
-    uint64_t max_memory_bytes = 16ULL << 30;    // ResourceLimit beyond (arena estimate)
-    bool strategy = false;                      // extract a controller when realizable
-    bool counterstrategy = false;               // extract a counterstrategy when unrealizable
-    bool exact_counts = false;                  // no early exit: compute the whole winning region
-    bool diagnose = false;                      // classify the result (see diagnosis.h)
+    std::optional<InitSemantics> init;        // default: the spec's own
+    uint64_t max_states = 20'000'000;         // ResourceLimit beyond
+    uint64_t max_memory_bytes = 16ULL << 30;  // ResourceLimit beyond (arena estimate)
+    bool strategy = false;                    // extract a controller when realizable
+    bool counterstrategy = false;             // extract a counterstrategy when unrealizable
+    bool exact_counts = false;                // no early exit: compute the whole winning region
+    bool diagnose = false;                    // classify the result (see diagnosis.h)
+    // With counterstrategy and diagnose: the counterstrategy against what failed, on the
+    // same arena: for a deadlock the safety game (no goal on either side: every play ends
+    // in a deadlock), for a livelock the system goals up to the culprit (fewer goals, a
+    // smaller fixpoint). The explanation needs no more.
+    bool counterstrategy_for_failure = false;
     std::function<void(const Progress&)> progress;  // called about once a second, may be empty
 };
 
@@ -51,9 +56,9 @@ struct SolveStats {
 struct SolveResult {
     bool realizable = false;
     // Facts the diagnosis needs.
-    bool env_init_satisfiable = true;    // some x with theta_e
-    bool init_satisfiable = true;        // some state with theta_e & theta_s
-    bool env_without_sys_init = false;   // some x with theta_e has no y with theta_s
+    bool env_init_satisfiable = true;   // some x with theta_e
+    bool init_satisfiable = true;       // some state with theta_e & theta_s
+    bool env_without_sys_init = false;  // some x with theta_e has no y with theta_s
     std::optional<Strategy> strategy;
     std::optional<Counterstrategy> counterstrategy;
     std::optional<Diagnosis> diagnosis;
