@@ -36,6 +36,10 @@ void check_size(const std::vector<bool>& keep, size_t n) {
 
 constexpr uint32_t kNone = 0xffffffffU;
 
+bool packed_less(const uint64_t* a, const uint64_t* b, uint32_t words) {
+    return std::lexicographical_compare(a, a + words, b, b + words);
+}
+
 // `bits` over old ids, re-indexed to the kept ids `kept` (old ids, ascending).
 Bitset reindex(const Bitset& bits, const std::vector<uint32_t>& kept) {
     Bitset out(static_cast<uint32_t>(kept.size()));
@@ -56,6 +60,12 @@ LabelledArena::LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, 
     const uint32_t n = base_.num_vars;
     satisfies_.assign(trans.size(), Bitset(base_.num_edges()));
     init_satisfies_.assign(init.size(), Bitset(base_.num_states()));
+    by_valuation_.resize(base_.num_states());
+    for (uint32_t s = 0; s < base_.num_states(); ++s) by_valuation_[s] = s;
+    const uint32_t words = base_.codec.words();
+    std::sort(by_valuation_.begin(), by_valuation_.end(), [&](uint32_t a, uint32_t b) {
+        return packed_less(base_.packed.data() + size_t{a} * words, base_.packed.data() + size_t{b} * words, words);
+    });
     std::vector<int32_t> slots(2 * size_t{n}, 0);
     for (uint32_t s = 0; s < base_.num_states(); ++s) {
         base_.codec.unpack(base_.packed.data() + size_t{s} * base_.codec.words(), slots.data());
@@ -69,6 +79,60 @@ LabelledArena::LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, 
                 if (trans[k].eval(slots.data())) satisfies_[k].set(e);
         }
     }
+}
+
+std::optional<uint32_t> LabelledArena::find_state(const Valuation& v) const {
+    const uint32_t words = base_.codec.words();
+    std::vector<uint64_t> key(words, 0);
+    if (v.size() != base_.num_vars) return std::nullopt;
+    base_.codec.pack(v.data(), key.data());
+    const uint64_t* packed = base_.packed.data();
+    const auto it = std::lower_bound(by_valuation_.begin(), by_valuation_.end(), key, [&](uint32_t s, const auto& k) {
+        return packed_less(packed + size_t{s} * words, k.data(), words);
+    });
+    if (it == by_valuation_.end() || !std::equal(key.begin(), key.end(), packed + size_t{*it} * words))
+        return std::nullopt;
+    return *it;
+}
+
+bool LabelledArena::allowed(const std::vector<bool>& keep, uint32_t edge) const {
+    for (size_t k = 0; k < keep.size(); ++k)
+        if (keep[k] && !satisfies_[k].test(edge)) return false;
+    return true;
+}
+
+bool LabelledArena::same_input(uint32_t move, const Valuation& input) const {
+    const size_t width = base_.env_vars.size();
+    for (size_t k = 0; k < width; ++k)
+        if (base_.inputs[size_t{base_.move_input[move]} * width + k] != input.at(base_.env_vars[k])) return false;
+    return true;
+}
+
+std::optional<std::vector<Valuation>> LabelledArena::successors(const KeptConjuncts& keep, const Valuation& state,
+                                                                const Valuation& input) const {
+    check_size(keep.sys_trans, droppable_.sys_trans.size());
+    const std::optional<uint32_t> s = find_state(state);
+    if (!s) return std::nullopt;
+    for (uint32_t m = base_.move_begin[*s]; m < base_.move_begin[*s + 1]; ++m) {
+        if (!same_input(m, input)) continue;
+        std::vector<Valuation> out;
+        for (uint32_t e = base_.edge_begin[m]; e < base_.edge_begin[m + 1]; ++e)
+            if (allowed(keep.sys_trans, e)) out.push_back(base_.state(base_.edge_target[e]));
+        return out;
+    }
+    return std::nullopt;
+}
+
+std::vector<Valuation> LabelledArena::starts(const KeptConjuncts& keep, const Valuation& input) const {
+    check_size(keep.sys_init, droppable_.sys_init.size());
+    std::vector<Valuation> out;
+    starts(keep.sys_init).for_each([&](uint32_t s) {
+        Valuation v = base_.state(s);
+        bool same = true;
+        for (const uint32_t x : base_.env_vars) same = same && v[x] == input.at(x);
+        if (same) out.push_back(std::move(v));
+    });
+    return out;
 }
 
 Bitset LabelledArena::allowed_edges(const std::vector<bool>& keep) const {
@@ -96,7 +160,9 @@ Bitset LabelledArena::starts(const std::vector<bool>& keep) const {
     return start;
 }
 
-Arena LabelledArena::restrict(const KeptConjuncts& keep) const {
+Arena LabelledArena::restrict(const KeptConjuncts& keep) const { return filtered(keep, true); }
+
+Arena LabelledArena::filtered(const KeptConjuncts& keep, bool with_states) const {
     check_size(keep.sys_trans, droppable_.sys_trans.size());
     check_size(keep.sys_init, droppable_.sys_init.size());
     check_size(keep.sys_goals, droppable_.sys_goals.size());
@@ -132,10 +198,16 @@ Arena LabelledArena::restrict(const KeptConjuncts& keep) const {
     a.sys_vars = b.sys_vars;
     a.inputs = b.inputs;
     const uint32_t words = b.codec.words();
-    a.packed.reserve(size_t{words} * order.size());
+    if (with_states) a.packed.reserve(size_t{words} * order.size());
     std::vector<uint32_t> kept;  // new edge -> base edge
+    kept.reserve(b.num_edges());
+    a.edge_target.reserve(b.num_edges());
+    a.edge_move.reserve(b.num_edges());
+    a.move_begin.reserve(order.size() + 1);
     for (const uint32_t s : order) {
-        a.packed.insert(a.packed.end(), b.packed.begin() + size_t{s} * words, b.packed.begin() + size_t{s + 1} * words);
+        if (with_states)
+            a.packed.insert(a.packed.end(), b.packed.begin() + size_t{s} * words,
+                            b.packed.begin() + size_t{s + 1} * words);
         a.move_begin.push_back(static_cast<uint32_t>(a.move_state.size()));
         for (uint32_t m = b.move_begin[s]; m < b.move_begin[s + 1]; ++m) {
             a.move_state.push_back(id[s]);
@@ -176,7 +248,7 @@ Arena LabelledArena::restrict(const KeptConjuncts& keep) const {
 }
 
 bool LabelledArena::realizable(const KeptConjuncts& keep, InitSemantics init) const {
-    const Arena a = restrict(keep);
+    const Arena a = filtered(keep, false);
     SysFixpointOptions o;
     o.keep_going = [&](const Bitset& upper) { return initial_condition_holds(a, upper, init); };
     const SysFixpoint fp = solve_sys_fixpoint(a, o);

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "solver/arena.h"
@@ -44,6 +45,14 @@ public:
     // Is that spec realizable under `init`?
     [[nodiscard]] bool realizable(const KeptConjuncts& keep, InitSemantics init) const;
 
+    // The successor states that spec allows from `state` when the environment picks the
+    // environment part of `input` (full valuations); none when `state` is no state of the
+    // arena or that input no legal move there.
+    [[nodiscard]] std::optional<std::vector<Valuation>> successors(const KeptConjuncts& keep, const Valuation& state,
+                                                                   const Valuation& input) const;
+    // That spec's starts whose environment part is `input`'s.
+    [[nodiscard]] std::vector<Valuation> starts(const KeptConjuncts& keep, const Valuation& input) const;
+
     [[nodiscard]] const Arena& base() const { return base_; }
     [[nodiscard]] const DroppableConjuncts& droppable() const { return droppable_; }
 
@@ -51,12 +60,19 @@ private:
     [[nodiscard]] Bitset allowed_edges(const std::vector<bool>& keep) const;
     [[nodiscard]] std::vector<Bitset> kept_goals(const std::vector<bool>& keep) const;
     [[nodiscard]] Bitset starts(const std::vector<bool>& keep) const;
+    // restrict(); without the states' valuations unless `with_states` (a fixpoint needs none).
+    [[nodiscard]] Arena filtered(const KeptConjuncts& keep, bool with_states) const;
+
+    [[nodiscard]] std::optional<uint32_t> find_state(const Valuation& v) const;
+    [[nodiscard]] bool allowed(const std::vector<bool>& keep, uint32_t edge) const;
+    [[nodiscard]] bool same_input(uint32_t move, const Valuation& input) const;
 
     DroppableConjuncts droppable_;
     Arena base_;
-    std::vector<Bitset> satisfies_;      // per droppable safety: the edges satisfying it
+    std::vector<uint32_t> by_valuation_;  // state ids sorted by their packed valuation
+    std::vector<Bitset> satisfies_;       // per droppable safety: the edges satisfying it
     std::vector<Bitset> init_satisfies_;  // per droppable initial conjunct: the states satisfying it
-    uint32_t num_goals_ = 0;             // SysGoals of the spec (base_ labels every one)
+    uint32_t num_goals_ = 0;              // SysGoals of the spec (base_ labels every one)
 };
 
 }  // namespace gr1x
