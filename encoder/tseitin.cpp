@@ -240,6 +240,14 @@ std::vector<Lit> Encoding::combination_clause(const Formula& f, const std::vecto
 
 Lit Encoding::compare_literal(const Formula& f, uint32_t step, GroupId group) {
     check_combinations(f);
+    const auto& terms = f.sum().terms;
+    if (terms.size() == 1 && (f.cmp_op() == CmpOp::Eq || f.cmp_op() == CmpOp::Ne) &&
+        (terms[0].second == 1 || terms[0].second == -1)) {  // `v = k`, `v != k`: one value literal
+        const int64_t k = -f.sum().constant * terms[0].second;
+        const Variable& v = vars_[terms[0].first.var];
+        const Lit eq = v.contains(k) ? ref_literal(terms[0].first, static_cast<int32_t>(k), step) : -true_literal();
+        return f.cmp_op() == CmpOp::Eq ? eq : -eq;
+    }
     // A first pass counts (a comparison of one variable against a constant, `region = 5`,
     // is one value literal: no combination is stored).
     uint64_t holds = 0;

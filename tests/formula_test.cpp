@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "spec/gr1_spec.h"
+#include "tests/support/random_spec.h"
 
 namespace gr1x {
 namespace {
@@ -112,6 +115,40 @@ TEST(Validate, EnvironmentInitMayNotMentionTheRobot) {
 TEST(Validate, NoUnknownNames) {
     EXPECT_EQ(rejection(spec_with(Part::SysTrans, Formula::atom({9, true}))),
               "unknown variable index in sys_trans: 'the sentence'");
+}
+
+// Partial evaluation agrees with evaluation: for random conjuncts of random specs, random
+// values, and a random half of the references known, the residue evaluated on the rest
+// gives the formula's own value, and a residue that reads nothing is a constant.
+TEST(Formula, PartialEvaluationAgreesWithEvaluation) {
+    std::mt19937 rng(7);
+    size_t folded = 0, checked = 0;
+    for (uint64_t seed = 1; seed <= 200; ++seed) {
+        test::RandomSpecOptions o;
+        o.transition_goals = true;
+        const Gr1Spec spec = test::random_spec(seed, o);
+        const auto n = spec.variables.size();
+        for (const Part p : kAllParts)
+            for (const auto& c : spec.part(p)) {
+                std::vector<int32_t> value(2 * n), known(2 * n);
+                for (size_t k = 0; k < 2 * n; ++k) {
+                    const Variable& v = spec.variables[k % n];
+                    value[k] = std::uniform_int_distribution<int32_t>(v.lo, v.hi)(rng);
+                    known[k] = static_cast<int32_t>(rng() % 2);
+                }
+                auto slot = [&](VarRef r) { return (r.next ? n : 0) + r.var; };
+                const Formula residue = partially_evaluate(c.formula, [&](VarRef r) {
+                    return known[slot(r)] != 0 ? std::optional<int32_t>(value[slot(r)]) : std::nullopt;
+                });
+                const auto all = [&](VarRef r) { return value[slot(r)]; };
+                EXPECT_EQ(evaluate(residue, all), evaluate(c.formula, all)) << to_string(c.formula, spec.variables);
+                for (const VarRef r : residue.support()) EXPECT_EQ(known[slot(r)], 0) << "a known reference is left";
+                folded += residue.kind() == Kind::Const ? 1 : 0;
+                ++checked;
+            }
+    }
+    EXPECT_GT(checked, 500U);
+    EXPECT_GT(folded, 50U);  // the sample folds formulas to constants, too
 }
 
 }  // namespace

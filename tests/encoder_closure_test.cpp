@@ -1,0 +1,193 @@
+// The closure query against brute force: on counterstrategies of small random
+// unrealizable specs, for random subsets of the groups, the query is satisfiable exactly
+// when some closed node has a reply the kept safeties allow that no successor has (or,
+// under env-all-sys-exists, a start the kept initial conditions allow that no initial
+// node has), and a model names such an escape. The group-MUS, asked case by case or as one
+// query, is a minimal unsatisfiable set by the same brute force.
+#include <gtest/gtest.h>
+
+#include <numeric>
+#include <random>
+#include <set>
+
+#include "encoder/mus.h"
+#include "encoder/sat.h"
+#include "encoder/unroll_closure.h"
+#include "solver/solve.h"
+#include "tests/support/random_spec.h"
+
+namespace gr1x::encoder {
+namespace {
+
+struct Case {
+    Gr1Spec spec;
+    InitSemantics init;
+    Counterstrategy cs;
+    ClosureQuery query;
+};
+
+std::vector<Case> cases(size_t wanted) {
+    std::vector<Case> out;
+    for (uint64_t seed = 1; out.size() < wanted && seed < 20000; ++seed) {
+        test::RandomSpecOptions o;
+        o.init = seed % 2 == 0 ? InitSemantics::All : InitSemantics::EnvAllSysExists;
+        o.transition_goals = seed % 3 == 0;
+        Gr1Spec spec = test::random_spec(seed, o);
+        SolveOptions so;
+        so.counterstrategy = true;
+        SolveResult r = solve(spec, so);
+        if (r.realizable || !r.counterstrategy || r.counterstrategy->nodes.empty()) continue;
+        Case c{std::move(spec), o.init, std::move(*r.counterstrategy), {}};
+        c.query.nodes.resize(c.cs.nodes.size());
+        std::iota(c.query.nodes.begin(), c.query.nodes.end(), 0U);
+        if (o.init == InitSemantics::EnvAllSysExists && !c.cs.initial.empty()) {
+            c.query.initial = c.cs.initial;
+            c.query.initial_input = c.cs.nodes[c.cs.initial.front()].state;
+        }
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+// Every valuation of the variables of `player` into `v` (the others untouched), in turn.
+template <class F>
+void for_each_valuation(const Gr1Spec& spec, Player player, Valuation v, F&& f) {
+    std::vector<uint32_t> vars;
+    for (uint32_t k = 0; k < spec.variables.size(); ++k)
+        if (spec.variables[k].player == player) vars.push_back(k);
+    for (const uint32_t k : vars) v[k] = spec.variables[k].lo;
+    for (;;) {
+        f(v);
+        size_t i = 0;
+        for (; i < vars.size(); ++i) {
+            if (v[vars[i]] < spec.variables[vars[i]].hi) {
+                ++v[vars[i]];
+                break;
+            }
+            v[vars[i]] = spec.variables[vars[i]].lo;
+        }
+        if (i == vars.size()) return;
+    }
+}
+
+bool holds(const Formula& f, const Valuation& cur, const Valuation& next) {
+    return evaluate(f, [&](VarRef r) { return r.next ? next[r.var] : cur[r.var]; });
+}
+
+// Brute force: an escape with the conjuncts `keep` marks (per SysTrans conjunct, then per
+// SysInit conjunct; unmarked ones dropped, those without a group always kept).
+bool escapes(const Case& c, const ClosureUnrolling& u, const std::set<GroupId>& kept) {
+    auto on = [&](GroupId g) { return g == kHard || kept.count(g) > 0; };
+    const auto& trans = c.spec.part(Part::SysTrans);
+    for (const uint32_t q : c.query.nodes) {
+        const CounterNode& node = c.cs.nodes[q];
+        std::set<Valuation> answered;
+        for (const uint32_t s : node.successors) answered.insert(c.cs.nodes[s].state);
+        bool escape = false;
+        for_each_valuation(c.spec, Player::Sys, node.input, [&](const Valuation& next) {
+            for (uint32_t k = 0; k < trans.size(); ++k)
+                if (on(u.unrolling.group_of_conjunct[k]) && !holds(trans[k].formula, node.state, next)) return;
+            escape = escape || answered.count(next) == 0;
+        });
+        if (escape) return true;
+    }
+    if (!c.query.initial_input) return false;
+    std::set<Valuation> answered;
+    for (const uint32_t q : c.query.initial) answered.insert(c.cs.nodes[q].state);
+    const auto& inits = c.spec.part(Part::SysInit);
+    bool escape = false;
+    for_each_valuation(c.spec, Player::Sys, *c.query.initial_input, [&](const Valuation& start) {
+        for (uint32_t k = 0; k < inits.size(); ++k)
+            if (on(u.init_group[k]) && !holds(inits[k].formula, start, start)) return;
+        escape = escape || answered.count(start) == 0;
+    });
+    return escape;
+}
+
+bool sat_with(const Cnf& cnf, const std::set<GroupId>& groups) {
+    SatSolver s = make_solver(cnf);
+    const std::vector<GroupId> list(groups.begin(), groups.end());
+    return s.solve(cnf.selectors(list));
+}
+
+TEST(ClosureQuery, SatisfiableExactlyWhenBruteForceFindsAnEscape) {
+    std::mt19937 rng(11);
+    size_t sat = 0, unsat = 0;
+    for (const Case& c : cases(120)) {
+        const ClosureUnrolling u = unroll_closure(c.spec, c.cs, c.query);
+        const Cnf& cnf = u.unrolling.encoding.cnf();
+        const std::vector<GroupId> every = cnf.all_groups();
+        EXPECT_FALSE(sat_with(cnf, {every.begin(), every.end()}))
+            << "the whole spec's counterstrategy answers every reply";
+        for (int trial = 0; trial < 8; ++trial) {
+            std::set<GroupId> kept;
+            for (const GroupId g : cnf.all_groups())
+                if (rng() % 3 != 0) kept.insert(g);
+            const bool expected = escapes(c, u, kept);
+            EXPECT_EQ(sat_with(cnf, kept), expected);
+            (expected ? sat : unsat) += 1;
+        }
+    }
+    EXPECT_GT(sat, 100U);
+    EXPECT_GT(unsat, 100U);
+}
+
+TEST(ClosureQuery, TheMusByCasesAndAsOneQueryIsMinimal) {
+    size_t nonempty = 0;
+    for (const Case& c : cases(80)) {
+        const ClosureUnrolling u = unroll_closure(c.spec, c.cs, c.query);
+        const Cnf& cnf = u.unrolling.encoding.cnf();
+        MusOptions by_cases;
+        by_cases.cases = u.node_lit;
+        std::sort(by_cases.cases.begin(), by_cases.cases.end());
+        by_cases.cases.erase(std::unique(by_cases.cases.begin(), by_cases.cases.end()), by_cases.cases.end());
+        if (u.init_world != 0) by_cases.cases.push_back(u.init_world);
+        for (const MusOptions& o : {MusOptions{}, by_cases}) {
+            const MusResult m = group_mus(cnf, o);
+            ASSERT_TRUE(m.unsat);
+            EXPECT_TRUE(m.minimal);
+            const std::set<GroupId> core(m.core.begin(), m.core.end());
+            EXPECT_FALSE(escapes(c, u, core));
+            for (const GroupId g : core) {
+                std::set<GroupId> smaller = core;
+                smaller.erase(g);
+                EXPECT_TRUE(escapes(c, u, smaller)) << "group " << g << " is not needed";
+            }
+            nonempty += core.empty() ? 0 : 1;
+        }
+    }
+    EXPECT_GT(nonempty, 60U);
+}
+
+TEST(ClosureQuery, RejectsWhatIsNotAClosedSetOfNodes) {
+    const auto cs = cases(1);
+    ASSERT_EQ(cs.size(), 1U);
+    const Case& c = cs.front();
+    ClosureQuery q;
+    EXPECT_THROW((void)unroll_closure(c.spec, c.cs, q), std::invalid_argument);  // nothing to close
+    q.nodes = {static_cast<uint32_t>(c.cs.nodes.size())};
+    EXPECT_THROW((void)unroll_closure(c.spec, c.cs, q), std::invalid_argument);  // unknown node
+    for (uint32_t n = 0; n < c.cs.nodes.size(); ++n)
+        if (!c.cs.nodes[n].successors.empty() && c.cs.nodes[n].successors.front() != n) {
+            q.nodes = {n};
+            EXPECT_THROW((void)unroll_closure(c.spec, c.cs, q), std::invalid_argument);  // not closed
+            break;
+        }
+}
+
+TEST(SatSolver, APreferenceDecidesAnUnconstrainedVariable) {
+    for (const Lit l : {Lit{3}, Lit{-3}}) {
+        SatSolver s;
+        const std::vector<Lit> c{1, 2};
+        s.add_clause(c);
+        s.prefer(l);
+        s.prefer(-1);
+        ASSERT_TRUE(s.solve());
+        EXPECT_EQ(s.model_value_of(l), true);
+        EXPECT_FALSE(s.model_value(1));
+        EXPECT_TRUE(s.model_value(2));  // a hint, not a constraint: the clause still holds
+    }
+}
+
+}  // namespace
+}  // namespace gr1x::encoder
