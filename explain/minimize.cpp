@@ -1,7 +1,10 @@
 #include "explain/minimize.h"
 
+#include <algorithm>
 #include <span>
 #include <stdexcept>
+
+#include "explain/idle_guarantees.h"
 
 namespace gr1x {
 
@@ -30,7 +33,10 @@ Gr1Spec restrict_guarantees(const Gr1Spec& spec, const std::vector<GroupRef>& gr
 }
 
 RealizabilityOracle::RealizabilityOracle(const Gr1Spec& spec, std::vector<GroupRef> groups, SolveOptions options)
-    : spec_(spec), groups_(std::move(groups)), options_(std::move(options)) {
+    : spec_(spec), groups_(std::move(groups)), options_(std::move(options)), idle_(groups_.size(), false) {
+    const std::vector<uint32_t> idle = idle_safeties(spec);
+    for (size_t g = 0; g < groups_.size(); ++g)
+        idle_[g] = groups_[g].part == Part::SysTrans && std::binary_search(idle.begin(), idle.end(), groups_[g].index);
     options_.strategy = false;
     options_.counterstrategy = false;
     options_.diagnose = false;
@@ -45,26 +51,34 @@ bool subset(const std::vector<bool>& a, const std::vector<bool>& b) {
 }
 }  // namespace
 
-bool RealizabilityOracle::realizable(const std::vector<bool>& keep) {
+std::vector<bool> RealizabilityOracle::with_idle(std::vector<bool> keep) const {
+    for (size_t g = 0; g < keep.size() && g < idle_.size(); ++g) keep[g] = keep[g] || idle_[g];
+    return keep;
+}
+
+bool RealizabilityOracle::realizable(const std::vector<bool>& asked) {
+    const std::vector<bool> keep = with_idle(asked);
     for (const auto& r : realizable_sets_)
         if (subset(keep, r)) return true;
     for (const auto& u : unrealizable_sets_)
         if (subset(u, keep)) return false;
     ++checks_;
-    bool result = false;
-    if (in_focus(keep)) {
-        KeptConjuncts k;
-        for (size_t d = 0; d < label_group_.size(); ++d) {
-            const GroupRef& g = groups_[label_group_[d]];
-            auto& flags = g.part == Part::SysTrans ? k.sys_trans : g.part == Part::SysInit ? k.sys_init : k.sys_goals;
-            flags.push_back(keep[label_group_[d]]);
-        }
-        result = labelled_->realizable(k, options_.init.value_or(spec_.init));
-    } else {
-        result = solve_directly(keep);
-    }
+    const std::optional<KeptConjuncts> k = kept(keep);
+    const bool result = k ? labelled_->realizable(*k, options_.init.value_or(spec_.init)) : solve_directly(keep);
     record(keep, result);
     return result;
+}
+
+std::optional<KeptConjuncts> RealizabilityOracle::kept(const std::vector<bool>& asked) const {
+    const std::vector<bool> keep = with_idle(asked);
+    if (!in_focus(keep)) return std::nullopt;
+    KeptConjuncts k;
+    for (const size_t g : label_group_) {
+        const Part p = groups_[g].part;
+        auto& flags = p == Part::SysTrans ? k.sys_trans : p == Part::SysInit ? k.sys_init : k.sys_goals;
+        flags.push_back(keep[g]);
+    }
+    return k;
 }
 
 bool RealizabilityOracle::solve_directly(const std::vector<bool>& keep) {
@@ -73,15 +87,14 @@ bool RealizabilityOracle::solve_directly(const std::vector<bool>& keep) {
 }
 
 void RealizabilityOracle::record(const std::vector<bool>& keep, bool realizable) {
-    (realizable ? realizable_sets_ : unrealizable_sets_).push_back(keep);
+    (realizable ? realizable_sets_ : unrealizable_sets_).push_back(with_idle(keep));
 }
 
-bool RealizabilityOracle::in_focus(const std::vector<bool>& keep) const {
-    return labelled_ && subset(keep, universe_);
-}
+bool RealizabilityOracle::in_focus(const std::vector<bool>& keep) const { return labelled_ && subset(keep, universe_); }
 
-bool RealizabilityOracle::focus(const std::vector<bool>& universe, uint64_t max_states) {
+bool RealizabilityOracle::focus(const std::vector<bool>& asked, uint64_t max_states) {
     labelled_.reset();
+    const std::vector<bool> universe = with_idle(asked);
     universe_ = universe;
     label_group_.clear();
     // The spec without the groups outside the universe; the universe's groups are its
@@ -91,7 +104,7 @@ bool RealizabilityOracle::focus(const std::vector<bool>& universe, uint64_t max_
     for (const Part p : {Part::SysTrans, Part::SysInit, Part::SysGoals}) {
         auto& list = p == Part::SysTrans ? d.sys_trans : p == Part::SysInit ? d.sys_init : d.sys_goals;
         for (size_t g = 0; g < groups_.size(); ++g) {
-            if (groups_[g].part != p || !universe[g]) continue;
+            if (groups_[g].part != p || !universe[g] || idle_[g]) continue;  // idle ones stay fixed
             uint32_t removed_before = 0;
             for (size_t h = 0; h < groups_.size(); ++h)
                 removed_before += groups_[h].part == p && !universe[h] && groups_[h].index < groups_[g].index ? 1 : 0;
@@ -101,9 +114,9 @@ bool RealizabilityOracle::focus(const std::vector<bool>& universe, uint64_t max_
     }
     try {
         ++arena_builds_;
-        labelled_.emplace(base, std::move(d),
-                          ArenaLimits{std::min(max_states, options_.max_states), options_.max_memory_bytes,
-                                      options_.progress});
+        labelled_.emplace(
+            base, std::move(d),
+            ArenaLimits{std::min(max_states, options_.max_states), options_.max_memory_bytes, options_.progress});
     } catch (const ResourceLimit&) {
         label_group_.clear();
         return false;
@@ -147,12 +160,14 @@ std::vector<size_t> quickxplain(RealizabilityOracle& oracle, std::vector<bool>& 
 
 }  // namespace
 
-MinimalCore minimize_core(RealizabilityOracle& oracle, const std::vector<bool>& seed, MinimizeMethod method) {
+MinimalCore minimize_core(RealizabilityOracle& oracle, const std::vector<bool>& seed, MinimizeMethod method,
+                          bool seed_unrealizable) {
     const size_t n = oracle.groups().size();
     const uint32_t checks_before = oracle.checks();
     std::vector<bool> core(n, true);
     if (oracle.realizable(core)) throw std::logic_error("minimize_core: the specification is realizable");
-    if (seed.size() == n && !oracle.realizable(seed)) core = seed;  // only the seed's members are tried
+    if (seed.size() == n && (seed_unrealizable || !oracle.realizable(seed)))
+        core = seed;  // only the seed's members are tried
     if (method == MinimizeMethod::Deletion) {
         delete_members(oracle, core);
     } else {

@@ -33,6 +33,8 @@ Gr1Spec restrict_guarantees(const Gr1Spec& spec, const std::vector<GroupRef>& gr
 
 // Realizability of subsets of `groups`, memoized. After focus(), the subsets of the focus
 // are checked on one labelled arena (solver/labelled_arena.h): a fixpoint each, not a rebuild.
+// Idle safeties (explain/idle_guarantees.h) are kept in every check: they change no verdict,
+// and dropping them would only enlarge the arena.
 class RealizabilityOracle {
 public:
     RealizabilityOracle(const Gr1Spec& spec, std::vector<GroupRef> groups, SolveOptions options);
@@ -44,6 +46,10 @@ public:
     // dropped); later checks of such subsets use it. Returns false, and checks keep
     // rebuilding, when that arena would exceed `max_states` or the memory limit.
     bool focus(const std::vector<bool>& universe, uint64_t max_states);
+    // The labelled arena of the focus and the flags of `keep` on it; none without a focus
+    // or when `keep` is outside it.
+    [[nodiscard]] const LabelledArena* labelled() const { return labelled_ ? &*labelled_ : nullptr; }
+    [[nodiscard]] std::optional<KeptConjuncts> kept(const std::vector<bool>& keep) const;
     [[nodiscard]] uint32_t checks() const { return checks_; }  // solver calls made
     [[nodiscard]] uint32_t arena_builds() const { return arena_builds_; }
     [[nodiscard]] const std::vector<GroupRef>& groups() const { return groups_; }
@@ -51,6 +57,7 @@ public:
 
 private:
     [[nodiscard]] bool in_focus(const std::vector<bool>& keep) const;
+    [[nodiscard]] std::vector<bool> with_idle(std::vector<bool> keep) const;
     [[nodiscard]] bool solve_directly(const std::vector<bool>& keep);
 
     const Gr1Spec& spec_;
@@ -62,6 +69,7 @@ private:
     std::vector<bool> universe_;
     std::optional<LabelledArena> labelled_;
     std::vector<size_t> label_group_;  // per droppable entry (sys_trans, sys_init, sys_goals order): its group
+    std::vector<bool> idle_;           // per group: an idle safety (explain/idle_guarantees.h), always kept
 };
 
 enum class MinimizeMethod : uint8_t {
@@ -78,8 +86,10 @@ struct MinimalCore {
 
 // A minimal unrealizable subset of the groups, trying `seed` first: groups outside the
 // seed are dropped in one check when the seed alone is unrealizable. The spec must be
-// unrealizable with all groups.
+// unrealizable with all groups. `seed_unrealizable`: the caller knows the seed is
+// unrealizable (it is not checked); the result is then minimal and unrealizable if the
+// seed is, and the caller must check the seed when the result is the whole seed.
 MinimalCore minimize_core(RealizabilityOracle& oracle, const std::vector<bool>& seed,
-                          MinimizeMethod method = MinimizeMethod::Deletion);
+                          MinimizeMethod method = MinimizeMethod::Deletion, bool seed_unrealizable = false);
 
 }  // namespace gr1x
