@@ -1,11 +1,13 @@
 #include "explain/closure_core.h"
 
 #include <algorithm>
+#include <chrono>
 #include <set>
 
 #include "encoder/mus.h"
 #include "encoder/sat.h"
 #include "encoder/unroll_closure.h"
+#include "explain/core_check.h"
 #include "explain/deadlock_core.h"
 #include "explain/query_dump.h"
 #include "graph/preventing_cycles.h"
@@ -70,10 +72,34 @@ std::vector<uint32_t> cycle_nodes(const Counterstrategy& cs, const NodeGraph& g,
     return out;
 }
 
+// Does the labelled arena, keeping the core `k`, let the robot answer only as the
+// counterstrategy does at the closed nodes, and (with an initial input) start only where it
+// does? The same question as the closure query, answered by the solver's own arena.
+bool answers_on_arena(const LabelledArena& arena, const KeptConjuncts& k, const Counterstrategy& cs,
+                      const encoder::ClosureQuery& query) {
+    std::set<std::pair<Valuation, Valuation>> seen;
+    for (const uint32_t q : query.nodes) {
+        const CounterNode& node = cs.nodes[q];
+        if (!seen.insert({node.state, node.input}).second) continue;
+        const auto replies = arena.successors(k, node.state, node.input);
+        if (!replies) return false;
+        std::set<Valuation> answered;
+        for (const uint32_t s : node.successors) answered.insert(cs.nodes[s].state);
+        for (const auto& r : *replies)
+            if (answered.count(r) == 0) return false;
+    }
+    if (!query.initial_input) return true;
+    std::set<Valuation> answered;
+    for (const uint32_t q : query.initial) answered.insert(cs.nodes[q].state);
+    for (const auto& s : arena.starts(k, *query.initial_input))
+        if (answered.count(s) == 0) return false;
+    return true;
+}
+
 }  // namespace
 
-bool explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs, InitSemantics init,
-                        const ExplainOptions& options, Explanation& e) {
+ClosureOutcome explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs, InitSemantics init,
+                                  const ExplainOptions& options, RealizabilityOracle& oracle, Explanation& e) {
     const NodeGraph g = counterstrategy_graph(cs);
     encoder::ClosureQuery query;
     if (init == InitSemantics::All) {
@@ -89,7 +115,7 @@ bool explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs, InitSema
     }
     if (query.nodes.empty() && !query.initial_input) {
         e.notes.push_back("the counterstrategy has no start to close");
-        return false;
+        return {};
     }
     // The map is fixed context: its conjuncts are hard here (the user part of the MUS is the
     // same, minimal given the whole map, without one SAT call per region of a large trap).
@@ -109,7 +135,7 @@ bool explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs, InitSema
     e.depth = 1;
     if (!mus.unsat) {
         e.notes.push_back("the counterstrategy does not cover a legal reply (internal inconsistency)");
-        return false;
+        return {};
     }
     dump_query(options, cnf, "closure", mus.core);
     CoreSet core;
@@ -131,7 +157,28 @@ bool explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs, InitSema
         if (spec.part(Part::SysTrans)[c].provenance.origin == Origin::Topology) within.push_back(c);
     explain_deadlock_cases(spec, cs, query.nodes, within, options, e);
     e.core = std::move(core);
-    return true;
+    ClosureOutcome out{true, false};
+    const auto t0 = std::chrono::steady_clock::now();
+    struct Timer {  // the labelled arena and its check count as checks, not as the SAT core
+        std::chrono::steady_clock::time_point t0;
+        double& total;
+        ~Timer() { total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+    } timer{t0, e.stats.check_seconds};
+    const std::vector<bool> keep = keep_vector(oracle.groups(), e.core);
+    if (!oracle.focus(keep, focus_states(e))) {
+        e.notes.push_back("the core's arena is too large to label: each check builds its own");
+        return out;
+    }
+    const std::optional<KeptConjuncts> k = oracle.kept(keep);
+    if (k && answers_on_arena(*oracle.labelled(), *k, cs, query)) {
+        oracle.record(keep, false);
+        out.checked = true;
+    } else {
+        e.notes.push_back("the arena allows a reply the counterstrategy does not answer (internal inconsistency)");
+        e.verified = false;
+        out.found = false;
+    }
+    return out;
 }
 
 }  // namespace gr1x

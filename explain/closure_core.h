@@ -9,17 +9,26 @@
 #pragma once
 
 #include "explain/explanation.h"
+#include "explain/minimize.h"
 
 namespace gr1x {
+
+struct ClosureOutcome {
+    bool found = false;    // a core came out (false: the query was satisfiable, an internal error, noted)
+    bool checked = false;  // the oracle's arena confirmed it: recorded there as unrealizable
+};
 
 // The start closed: under `all` the losing initial node with the fewest reachable nodes;
 // under env-all-sys-exists every initial node (one input x0), and then the system's
 // initial conditions take part in the core. Fills e.core (safety, init, goals), e.depth
 // (1), e.sat_calls, e.goal and e.trap_nodes (the nodes on cycles), e.deadlocks (each
 // reachable deadlock with the core's safeties that forbid every reply there, at most
-// options.max_deadlocks) and e.deadlocks_skipped. Returns false when the query is
-// satisfiable (the counterstrategy does not cover a legal reply: an internal error, noted).
-bool explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs, InitSemantics init,
-                        const ExplainOptions& options, Explanation& e);
+// options.max_deadlocks) and e.deadlocks_skipped.
+// The core is then checked without SAT: `oracle` is focused on it and its labelled arena
+// must show that every reply (and start) the core allows at the closed nodes is one the
+// counterstrategy answers. That, with the solver's counterstrategy, makes the core
+// unrealizable; the oracle records it so (no fixpoint needed).
+ClosureOutcome explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs, InitSemantics init,
+                                  const ExplainOptions& options, RealizabilityOracle& oracle, Explanation& e);
 
 }  // namespace gr1x

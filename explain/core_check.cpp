@@ -32,6 +32,11 @@ std::vector<uint32_t> user_initial_conditions(const Gr1Spec& spec) {
     return out;
 }
 
+uint64_t focus_states(const Explanation& e) {
+    constexpr uint64_t kFactor = 16;
+    return kFactor * std::max<uint64_t>(e.result.stats.states, 1U << 12);
+}
+
 size_t core_size(const CoreSet& core) { return core.safety.size() + core.init.size() + core.goals.size(); }
 
 }  // namespace gr1x

@@ -47,10 +47,21 @@ void fall_back_to_realizability(RealizabilityOracle& oracle, Explanation& e) {
 // The unrolling's MUS may keep sentences that only close escapes the counterstrategy never
 // needed; deletion inside the verified core (one solver call per member) removes them. The
 // result is the deletion-minimal core seeded by the SAT core, which --minimize reports.
-MinimalCore trim(RealizabilityOracle& oracle, Explanation& e) {
-    const MinimalCore m = minimize_core(oracle, keep_vector(oracle.groups(), e.core));
+// `seed_unrealizable`: the core is unrealizable by construction (a closure), so it is
+// checked only when deletion removes nothing (a removal's check shows the rest unrealizable).
+MinimalCore trim(RealizabilityOracle& oracle, Explanation& e, bool seed_unrealizable) {
+    const std::vector<bool> seed = keep_vector(oracle.groups(), e.core);
+    const MinimalCore m = minimize_core(oracle, seed, MinimizeMethod::Deletion, seed_unrealizable);
     e.verify_checks += m.realizability_checks;
     const CoreSet trimmed = core_of(m.core);
+    if (seed_unrealizable && core_size(trimmed) == core_size(e.core)) {
+        ++e.verify_checks;
+        e.verified = !oracle.realizable(seed);
+        if (!e.verified) {
+            e.notes.push_back("the closure's core is realizable (internal inconsistency)");
+            return m;
+        }
+    }
     if (core_size(trimmed) < core_size(e.core))
         e.notes.push_back(
             "realizability checks removed sentences of the SAT core that only closed escapes the "
@@ -59,50 +70,35 @@ MinimalCore trim(RealizabilityOracle& oracle, Explanation& e) {
     return m;
 }
 
-// The counterstrategy of the safety game (goals dropped): without goals the environment
-// wins only by forcing a deadlock, so every play of it leads into one.
-std::optional<Counterstrategy> safety_counterstrategy(const Gr1Spec& spec, const ExplainOptions& options) {
-    Gr1Spec safety = spec;
-    safety.part(Part::EnvGoals).clear();
-    safety.part(Part::SysGoals).clear();
-    SolveOptions so = oracle_options(options.solve);
-    so.init = options.solve.init;
-    so.counterstrategy = true;
-    return solve(safety, so).counterstrategy;
-}
-
 // The SAT core of a deadlock or livelock by the chosen method; sets e.method and, for the
 // unrollings (which verify as they deepen), e.verified.
-void find_sat_core(const Gr1Spec& spec, InitSemantics init, const ExplainOptions& options, Explanation& e) {
+ClosureOutcome find_sat_core(const Gr1Spec& spec, InitSemantics init, const ExplainOptions& options,
+                             RealizabilityOracle& oracle, Explanation& e) {
     const Diagnosis& d = *e.result.diagnosis;
     const bool closure = options.unroll == UnrollMethod::Closure;
     if (d.failure == Failure::Deadlock) {
         e.method = "deadlock";
-        const std::optional<Counterstrategy> cs = safety_counterstrategy(spec, options);
-        if (!cs) return;
-        if (closure) {
-            explain_by_closure(spec, *cs, init, options, e);
-            return;
-        }
+        // The safety game's counterstrategy (SolveOptions::counterstrategy_for_failure):
+        // without goals the environment wins only by forcing a deadlock, so every play of it
+        // leads into one.
+        const std::optional<Counterstrategy>& cs = e.result.counterstrategy;
+        if (!cs) return {};
+        if (closure) return explain_by_closure(spec, *cs, init, options, oracle, e);
         explain_deadlocks(spec, *cs, options, e);
         if (init == InitSemantics::EnvAllSysExists) e.core.init = user_initial_conditions(spec);
         ++e.verify_checks;
         e.verified = core_is_unrealizable(spec, e.core, options.solve);
         if (!e.verified) e.notes.push_back("the deadlock sentences alone are realizable: the trap needs more");
-        return;
+        return {};
     }
     if (closure) {
         e.method = "closure";
-        explain_by_closure(spec, *e.result.counterstrategy, init, options, e);
-        return;
+        return explain_by_closure(spec, *e.result.counterstrategy, init, options, oracle, e);
     }
     e.method = options.unroll == UnrollMethod::Reactive ? "reactive" : "paper";
     explain_livelock(spec, options, e);
+    return {};
 }
-
-// The labelled arena of the core's subsets holds at most this many times the states of the
-// whole spec's arena (beyond, checks rebuild the arena each time).
-constexpr uint64_t kFocusStatesFactor = 16;
 
 }  // namespace
 
@@ -121,50 +117,44 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options) {
     SolveOptions so = options.solve;
     so.counterstrategy = true;
     so.diagnose = true;
+    so.counterstrategy_for_failure = true;
     e.result = solve(spec, so);
     if (e.result.realizable) return e;
     const InitSemantics init = options.solve.init.value_or(spec.init);
     if (options.coarse) e.coarse = coarse_core(spec, *e.result.diagnosis);
-    auto t0 = std::chrono::steady_clock::now();
-    find_sat_core(spec, init, options, e);
-    e.stats.core_seconds = seconds_since(t0);
-    e.sat_core = e.core;
-    t0 = std::chrono::steady_clock::now();
     // One memo for every realizability question below: later searches reuse earlier answers.
     SolveOptions oo = oracle_options(options.solve);
     oo.init = init;
     RealizabilityOracle oracle(spec, guarantee_groups(spec, init), oo);
     const std::vector<bool> all(oracle.groups().size(), true);
     oracle.record(all, false);
-    const uint64_t focus_states = kFocusStatesFactor * std::max<uint64_t>(e.result.stats.states, 1U << 12);
-    const bool closure = options.unroll == UnrollMethod::Closure;
-    const std::vector<bool> seed = keep_vector(oracle.groups(), e.core);
-    if (closure) {
-        // The closure's core is unrealizable by construction; one check confirms it.
-        if (!oracle.focus(seed, focus_states)) e.notes.push_back("the core's arena is too large to label");
-        ++e.verify_checks;
-        e.verified = !oracle.realizable(seed);
-        if (!e.verified) e.notes.push_back("the closure's core is realizable (internal inconsistency)");
+    auto t0 = std::chrono::steady_clock::now();
+    const ClosureOutcome closure = find_sat_core(spec, init, options, oracle, e);
+    e.stats.core_seconds = seconds_since(t0) - e.stats.check_seconds;
+    e.sat_core = e.core;
+    t0 = std::chrono::steady_clock::now();
+    if (closure.found) e.verified = true;  // by construction; the arena or the trimming confirms it
+    std::optional<MinimalCore> trimmed;
+    if (e.verified) {
+        if (!closure.found && !oracle.focus(keep_vector(oracle.groups(), e.core), focus_states(e)))
+            e.notes.push_back("the core's arena is too large to label: each check builds its own");
+        trimmed = trim(oracle, e, closure.found && !closure.checked);
     }
     if (!e.verified) {
         e.notes.push_back("falling back to minimization by realizability over every guarantee");
-        oracle.focus(all, focus_states);
+        oracle.focus(all, focus_states(e));
         fall_back_to_realizability(oracle, e);
-    } else {
-        if (!closure) oracle.focus(seed, focus_states);
-        const MinimalCore trimmed = trim(oracle, e);
-        if (options.minimize && options.minimize_method == MinimizeMethod::Deletion) {
-            e.minimal = trimmed;
-            e.minimal->realizability_checks = 0;  // already counted among the core's checks
-        }
+    } else if (options.minimize && options.minimize_method == MinimizeMethod::Deletion) {
+        e.minimal = trimmed;
+        e.minimal->realizability_checks = 0;  // already counted among the core's checks
     }
     if (options.minimize && !e.minimal)
         e.minimal = minimize_core(oracle, keep_vector(oracle.groups(), e.sat_core), options.minimize_method);
     if (options.all_cores > 0) {
-        oracle.focus(all, focus_states);
+        oracle.focus(all, focus_states(e));
         e.all_cores = enumerate_cores(oracle, options.all_cores);
     }
-    e.stats.check_seconds = seconds_since(t0);
+    e.stats.check_seconds += seconds_since(t0);
     e.stats.arena_builds = oracle.arena_builds();
     e.explained = true;
     return e;

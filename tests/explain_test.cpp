@@ -80,6 +80,11 @@ TEST(ExplainCores, Fig4NeedsTheReactiveUnrollingAndThePaperUnrollingIsNotEnough)
     GR1X_REQUIRE_SHARED();
     const Gr1Spec spec = load_spec(test::shared_path("examples/paper/fig4_livelock.spec"));
     ExplainOptions o;
+    const Explanation closure = explain(spec, o);  // the default: one step over the counterstrategy
+    EXPECT_EQ(closure.method, "closure");
+    EXPECT_TRUE(closure.verified);
+    EXPECT_EQ(core_lines(spec, closure.core), (std::set<uint32_t>{8, 10, 11}));
+    o.unroll = UnrollMethod::Reactive;
     const Explanation reactive = explain(spec, o);
     EXPECT_EQ(reactive.method, "reactive");
     EXPECT_TRUE(reactive.verified);
