@@ -62,7 +62,7 @@ function(gr1x_module name)
   endif()
 endfunction()
 
-gr1x_module(spec DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
+gr1x_module(spec DEPS Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers)
 gr1x_module(solver DEPS gr1x_spec)
 gr1x_module(graph DEPS gr1x_solver Boost::graph)
 gr1x_module(encoder DEPS gr1x_graph)

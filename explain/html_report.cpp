@@ -34,11 +34,18 @@ std::vector<std::string> values_of(const Gr1Spec& spec, const Valuation& v, Play
     return out;
 }
 
-std::string region_of(const Gr1Spec& spec, const Valuation& state) {
-    if (!spec.workspace || spec.workspace->location_var >= state.size()) return "";
+// The piece the robot is at, if the spec has a map.
+std::optional<uint32_t> piece_of(const Gr1Spec& spec, const Valuation& state) {
+    if (!spec.workspace || spec.workspace->location_var >= state.size()) return std::nullopt;
     const int32_t r = state[spec.workspace->location_var];
-    if (r < 0 || static_cast<size_t>(r) >= spec.workspace->regions.size()) return "";
-    return spec.workspace->regions[static_cast<size_t>(r)].name;
+    if (r < 0 || static_cast<size_t>(r) >= spec.workspace->pieces.size()) return std::nullopt;
+    return static_cast<uint32_t>(r);
+}
+
+// "from kitchen" for a topology conjunct (its piece in the user's words).
+std::string from_text(const Gr1Spec& spec, const Provenance& p) {
+    const int32_t k = spec.workspace ? spec.workspace->find(p.region) : -1;
+    return "from " + (k < 0 ? p.region : spec.workspace->describe(static_cast<uint32_t>(k)));
 }
 
 TrapStep step_of(const Gr1Spec& spec, const Valuation& state, const Valuation& input, std::optional<uint32_t> node) {
@@ -46,7 +53,10 @@ TrapStep step_of(const Gr1Spec& spec, const Valuation& state, const Valuation& i
     s.node = node;
     s.state = state;
     s.input = input;
-    s.region = region_of(spec, state);
+    if (const auto k = piece_of(spec, state)) {
+        s.region = spec.workspace->pieces[*k].label;
+        s.where = spec.workspace->describe(*k);
+    }
     s.sensors = values_of(spec, state, Player::Env);
     s.actions = values_of(spec, state, Player::Sys);
     s.next_inputs = values_of(spec, input, Player::Env);
@@ -59,7 +69,7 @@ std::vector<std::string> constraint_texts(const Gr1Spec& spec, const std::vector
         const Provenance& p = spec.part(Part::SysTrans).at(k).provenance;
         std::string text = p.origin == Origin::User ? "line " + std::to_string(p.pos.line) + ": " + p.sentence
                            : p.origin == Origin::Topology
-                               ? "the map: from " + p.region + " the robot can only stay or move to a neighbour"
+                               ? "the map: " + from_text(spec, p) + " the robot can only stay or move to a neighbour"
                                : "generated: " + p.sentence;
         if (std::find(out.begin(), out.end(), text) == out.end()) out.push_back(std::move(text));
     }
@@ -234,7 +244,7 @@ std::string list_html(const std::vector<std::string>& xs, const std::string& non
 
 std::string step_html(const TrapStep& s, size_t index, const std::string& key, const std::string& kind) {
     std::ostringstream out;
-    const std::string where = s.region.empty() ? key : s.region;
+    const std::string where = s.where.empty() ? key : s.where;
     const std::string callout = kind == "deadlock" ? "deadlock: senses " + joined(s.next_inputs, " and ", "nothing")
                                                    : "senses " + joined(s.sensors, " and ", "nothing");
     out << "<li class=\"step\" data-key=\"" << escape(key) << "\" data-node=\""
@@ -308,12 +318,12 @@ std::string page(const Gr1Spec& spec, const std::string& title, const std::strin
 }
 
 html::MapDrawing map_of(const Gr1Spec& spec, const html::GroupedGraph& g, const Trap& t, const HtmlOptions& o) {
-    if (spec.workspace && !spec.workspace->regions.empty()) return html::workspace_map(*spec.workspace, t);
+    if (spec.workspace && spec.workspace->has_geometry()) return html::workspace_map(*spec.workspace, t);
     return html::state_map(spec, g, t, o.max_drawn_nodes);
 }
 
 std::string map_section(const Gr1Spec& spec, const html::MapDrawing& m) {
-    const bool regions = spec.workspace && !spec.workspace->regions.empty();
+    const bool regions = spec.workspace && spec.workspace->has_geometry();
     return std::string("<section id=\"map-section\"><h2>") +
            (regions ? "The workspace" : "The states (laid out by multidimensional scaling)") + "</h2>\n" + m.svg +
            "</section>\n";

@@ -25,7 +25,8 @@ struct TrapStep {
     std::optional<uint32_t> node;          // the counterstrategy node (Explanation::result's), when known
     Valuation state;                       // where the robot is and what it does
     Valuation input;                       // what the environment senses next
-    std::string region;                    // the robot's region; empty without a map
+    std::string region;                    // the robot's piece of the map (its label, the map key); empty without a map
+    std::string where;                     // the same in the user's words ("kitchen and hall", "free space")
     std::vector<std::string> sensors;      // environment variables of `state` that are on (or name=value)
     std::vector<std::string> actions;      // system variables of `state` other than the region
     std::vector<std::string> next_inputs;  // environment variables of `input`

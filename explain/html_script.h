@@ -23,6 +23,12 @@ svg { background: #fff; border: 1px solid #ccc; max-width: 100%; height: auto; }
 .region.current, tr.current { background: #ffd0d0; }
 .state.current { stroke: #d00000; stroke-width: 6; stroke-dasharray: none; fill-opacity: 1; }
 .rname { font-size: 14px; text-anchor: middle; dominant-baseline: middle; pointer-events: none; }
+.region.piece { stroke: none; }
+.region.piece.trap { stroke: #e07000; stroke-width: 3; stroke-dasharray: 6 3; }
+.rname.locative { font-size: 12px; font-style: italic; }
+.outline { fill: none; stroke: #333; stroke-width: 1.5; pointer-events: none; }
+.outline.locative { stroke: #5050c0; stroke-width: 2; stroke-dasharray: 6 3; }
+.obstacle { fill: #666; fill-opacity: 0.6; stroke: #333; }
 .cycle-path { fill: none; stroke: #e07000; stroke-width: 3; marker-end: url(#arrow); opacity: 0.8; }
 .callout { font-size: 13px; fill: #d00000; font-weight: bold; text-anchor: middle; pointer-events: none; }
 .state { fill: #9bb7d4; stroke: #335; stroke-width: 1; }

@@ -19,10 +19,10 @@ namespace {
 // Where deepening starts: the workspace's diameter (a goal farther than the unrolling
 // proves nothing but the topology), or 1 without a map.
 uint32_t start_depth(const Gr1Spec& spec) {
-    if (!spec.workspace || spec.workspace->regions.empty()) return 1;
+    if (!spec.workspace || spec.workspace->pieces.empty()) return 1;
     const WorkspaceGraph w(*spec.workspace);
     const uint32_t d = w.diameter();
-    return d == kUnreachable ? static_cast<uint32_t>(spec.workspace->regions.size()) : std::max(1U, d);
+    return d == kUnreachable ? static_cast<uint32_t>(spec.workspace->pieces.size()) : std::max(1U, d);
 }
 
 struct Trap {

@@ -147,6 +147,7 @@ private:
         const std::optional<uint32_t> var = spec_.find_variable(name);
         if (!var && eq == std::string::npos && loc_) {
             if (auto r = spec_.variables[*loc_].value_of(name)) return assign(*loc_, *r, out, problems);
+            if (auto parts = pieces_of_region(name)) return problems.push_back(*parts);
         }
         if (!var) return problems.push_back(unknown(name));
         const Variable& v = spec_.variables[*var];
@@ -167,6 +168,18 @@ private:
         for (const auto& [v, x] : out)
             if (v == var && x != value) return problems.push_back("two values for the same variable");
         out.emplace_back(var, value);
+    }
+
+    // For a region of a decomposed map that has several pieces: which to name instead.
+    [[nodiscard]] std::optional<std::string> pieces_of_region(const std::string& name) const {
+        if (!spec_.workspace) return std::nullopt;
+        const int32_t r = spec_.workspace->find_region(name);
+        if (r < 0) return std::nullopt;
+        std::vector<std::string> labels;
+        for (const uint32_t p : spec_.workspace->regions[static_cast<size_t>(r)].pieces)
+            labels.push_back(spec_.workspace->pieces[p].label);
+        return "'" + name + "' is made of " + std::to_string(labels.size()) + " pieces of the map; say which: " +
+               join(labels, ", ");
     }
 
     [[nodiscard]] std::string unknown(const std::string& name) const {
@@ -225,12 +238,8 @@ std::string describe_conjunct(const Gr1Spec& spec, Part part, uint32_t index) {
     const Provenance& p = c.provenance;
     if (p.origin == Origin::Topology && spec.workspace) {
         const int32_t r = spec.workspace->find(p.region);
-        std::vector<std::string> names;
-        if (r >= 0)
-            for (const uint32_t n : spec.workspace->neighbours(static_cast<uint32_t>(r)))
-                names.push_back(spec.workspace->regions[n].name);
-        return "the map: from " + p.region + " the robot can only stay or move to " +
-               (names.empty() ? "nowhere" : join(names, ", "));
+        if (r >= 0) return "the map: " + spec.workspace->moves_text(static_cast<uint32_t>(r));
+        return "the map: from " + p.region + " the robot can only stay or move to a neighbour";
     }
     if (p.origin == Origin::User) {
         std::string where = p.pos.file.empty() ? "" : p.pos.file + ":";
@@ -390,7 +399,7 @@ void PlayEngine::end_livelock() {
     std::vector<std::string> regions;
     const std::optional<uint32_t> loc = location_var(spec_);
     for (auto it = first; it != history_.end() && loc; ++it) {
-        const std::string r = spec_.variables[*loc].value_name(cs_->nodes[*it].state[*loc]);
+        const std::string r = spec_.value_words(*loc, cs_->nodes[*it].state[*loc]);
         if (std::find(regions.begin(), regions.end(), r) == regions.end()) regions.push_back(r);
     }
     const std::optional<uint32_t> j = goal();

@@ -81,7 +81,7 @@ std::string situation(const Gr1Spec& spec, const Valuation& v, Player who) {
         const Variable& var = spec.variables[k];
         if (var.player != who) continue;
         if (var.role == VarRole::Location)
-            where = "in " + var.value_name(v[k]);
+            where = "in " + spec.value_words(static_cast<uint32_t>(k), v[k]);
         else if (var.type == VarType::Boolean && v[k] != 0)
             on.push_back(var.name);
         else if (var.type != VarType::Boolean)
@@ -137,11 +137,9 @@ std::vector<std::string> witness(const Gr1Spec& spec, const Explanation& e) {
         if (!spec.workspace) break;
         const int32_t idx = spec.workspace->find(r);
         if (idx < 0) continue;
-        std::vector<std::string> names;
-        for (const uint32_t n : spec.workspace->neighbours(static_cast<uint32_t>(idx)))
-            names.push_back(spec.workspace->regions[n].name);
-        out.push_back("From " + r + " the robot can only stay or move to " +
-                      (names.empty() ? "nowhere" : join(names, ", ")) + " (the map).");
+        std::string moves = spec.workspace->moves_text(static_cast<uint32_t>(idx));
+        moves[0] = 'F';
+        out.push_back(moves + " (the map).");
     }
     return out;
 }

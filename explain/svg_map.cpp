@@ -112,7 +112,7 @@ std::string points_text(const std::vector<Eigen::Vector2d>& ring, const ViewFram
     return s;
 }
 
-std::string path_text(const Region& r, const ViewFrame& f) {
+std::string path_text(const Outline& o, const ViewFrame& f) {
     std::string d;
     auto ring = [&](const std::vector<Eigen::Vector2d>& pts) {
         for (size_t k = 0; k < pts.size(); ++k) {
@@ -121,8 +121,14 @@ std::string path_text(const Region& r, const ViewFrame& f) {
         }
         if (!pts.empty()) d += " Z ";
     };
-    ring(r.polygon);
-    for (const auto& h : r.holes) ring(h);
+    ring(o.polygon);
+    for (const auto& h : o.holes) ring(h);
+    return d;
+}
+
+std::string paths_text(const std::vector<Outline>& outlines, const ViewFrame& f) {
+    std::string d;
+    for (const Outline& o : outlines) d += path_text(o, f);
     return d;
 }
 
@@ -161,44 +167,110 @@ std::vector<Eigen::Vector2d> walk_centres(const std::vector<std::string>& keys, 
 
 }  // namespace
 
+namespace {
+
+constexpr std::array<uint8_t, 3> kFreeSpace{236, 236, 236};
+
+// The colour a piece is filled with: its first room's, or that of free space.
+std::array<uint8_t, 3> piece_colour(const Workspace& ws, const Piece& p) {
+    for (const uint32_t r : p.regions)
+        if (ws.regions[r].kind == RegionKind::Room) return ws.regions[r].color;
+    return kFreeSpace;
+}
+
+Eigen::AlignedBox2d map_bounds(const Workspace& ws) {
+    Eigen::AlignedBox2d bounds;
+    for (const Piece& p : ws.pieces)
+        for (const auto& q : p.outline.polygon) bounds.extend(q);
+    for (const Region& r : ws.regions)
+        for (const Outline& o : r.outlines)
+            for (const auto& q : o.polygon) bounds.extend(q);
+    return bounds;
+}
+
+// One piece (a place the robot can be): filled, keyed by its label, titled in the user's words.
+std::string piece_svg(const Workspace& ws, uint32_t k, const ViewFrame& frame, const std::string& cls,
+                      const Eigen::Vector2d& c) {
+    const Piece& p = ws.pieces[k];
+    const std::string colour = hex_colour(piece_colour(ws, p));
+    const std::string common = " class=\"" + cls + "\" data-key=\"" + escape(p.label) + "\" fill=\"" + colour +
+                               "\" data-cx=\"" + num(c.x()) + "\" data-cy=\"" + num(c.y()) + "\"";
+    std::ostringstream svg;
+    if (p.outline.holes.empty())
+        svg << "<polygon" << common << " points=\"" << points_text(p.outline.polygon, frame) << "\">";
+    else
+        svg << "<path" << common << " fill-rule=\"evenodd\" d=\"" << path_text(p.outline, frame) << "\">";
+    svg << "<title>" << escape(ws.describe(k)) << "</title>" << (p.outline.holes.empty() ? "</polygon>\n" : "</path>\n");
+    return svg.str();
+}
+
+// The regions drawn over the pieces: rooms outlined, locative areas dashed, obstacles dark.
+std::string region_outlines(const Workspace& ws, const ViewFrame& frame) {
+    std::ostringstream svg;
+    for (const Region& r : ws.regions) {
+        if (r.outlines.empty() || (!ws.decomposed && r.kind == RegionKind::Room)) continue;
+        const char* cls = r.kind == RegionKind::Room       ? "outline"
+                          : r.kind == RegionKind::Locative ? "outline locative"
+                                                           : "obstacle";
+        svg << "<path class=\"" << cls << "\" fill-rule=\"evenodd\" d=\"" << paths_text(r.outlines, frame)
+            << "\"><title>" << escape(r.name) << (r.kind == RegionKind::Obstacle ? " (obstacle)" : "")
+            << "</title></path>\n";
+    }
+    return svg.str();
+}
+
+// Where a region's name goes: the centroid of its first outline, or of its first piece.
+std::optional<Eigen::Vector2d> name_spot(const Workspace& ws, const Region& r) {
+    if (!r.outlines.empty() && r.outlines[0].polygon.size() >= 3) return centroid(r.outlines[0].polygon);
+    if (!r.pieces.empty()) return centroid(ws.pieces[r.pieces[0]].outline.polygon);
+    return std::nullopt;
+}
+
+std::string region_names(const Workspace& ws, const ViewFrame& frame) {
+    std::ostringstream names;
+    for (const Region& r : ws.regions) {
+        if (r.kind == RegionKind::Obstacle) continue;
+        const auto spot = name_spot(ws, r);
+        if (!spot) continue;
+        const Eigen::Vector2d c = frame(*spot);
+        names << "<text class=\"rname" << (r.kind == RegionKind::Locative ? " locative" : "") << "\" x=\""
+              << num(c.x()) << "\" y=\"" << num(c.y() + (r.kind == RegionKind::Locative ? 16 : 0)) << "\">"
+              << escape(r.name) << "</text>\n";
+    }
+    return names.str();
+}
+
+}  // namespace
+
 MapDrawing workspace_map(const Workspace& ws, const Trap& trap) {
     MapDrawing m;
-    Eigen::AlignedBox2d bounds;
-    for (const Region& r : ws.regions)
-        for (const auto& p : r.polygon) bounds.extend(p);
+    const Eigen::AlignedBox2d bounds = map_bounds(ws);
     const double aspect = bounds.isEmpty() || bounds.sizes().x() <= 0 ? 1 : bounds.sizes().y() / bounds.sizes().x();
     const double height = std::clamp((kWidth - 2 * kMargin) * aspect + 2 * kMargin, 160.0, 900.0);
     const ViewFrame frame(bounds, kWidth, height, kMargin, false);  // LTLMoP's y grows downward, as SVG's
-    std::set<std::string> trap_regions;
+    std::set<std::string> trap_pieces;
     for (const TrapStep& s : trap.steps) {
         m.step_keys.push_back(s.region);
-        trap_regions.insert(s.region);
+        trap_pieces.insert(s.region);
     }
     const std::string first = m.step_keys.empty() ? "" : m.step_keys.front();
     std::map<std::string, Eigen::Vector2d> centres;
-    std::ostringstream svg, names;
+    std::ostringstream svg;
     svg << svg_open(height, "the workspace map");
-    for (const Region& r : ws.regions) {
-        const Eigen::Vector2d c = frame(centroid(r.polygon));
-        centres[r.name] = c;
-        const std::string cls = classes("region", trap_regions.count(r.name) > 0, r.name == first);
-        const std::string common = " class=\"" + cls + "\" data-key=\"" + escape(r.name) + "\" fill=\"" +
-                                   hex_colour(r.color) + "\" data-cx=\"" + num(c.x()) + "\" data-cy=\"" + num(c.y()) +
-                                   "\"";
-        if (r.holes.empty())
-            svg << "<polygon" << common << " points=\"" << points_text(r.polygon, frame) << "\">";
-        else
-            svg << "<path" << common << " fill-rule=\"evenodd\" d=\"" << path_text(r, frame) << "\">";
-        svg << "<title>" << escape(r.name) << "</title>" << (r.holes.empty() ? "</polygon>\n" : "</path>\n");
-        names << "<text class=\"rname\" x=\"" << num(c.x()) << "\" y=\"" << num(c.y()) << "\">" << escape(r.name)
-              << "</text>\n";
+    for (uint32_t k = 0; k < ws.pieces.size(); ++k) {
+        const Piece& p = ws.pieces[k];
+        const Eigen::Vector2d c = frame(centroid(p.outline.polygon));
+        centres[p.label] = c;
+        const bool trapped = trap_pieces.count(p.label) > 0;
+        svg << piece_svg(ws, k, frame, classes(ws.decomposed ? "region piece" : "region", trapped, p.label == first), c);
     }
+    svg << region_outlines(ws, frame);
     if (trap.kind == "livelock")
         svg << cycle_path(walk_centres(m.step_keys, [&centres](const std::string& k) -> std::optional<Eigen::Vector2d> {
             const auto it = centres.find(k);
             return it == centres.end() ? std::nullopt : std::optional(it->second);
         }));
-    svg << names.str() << "<text id=\"callout\" class=\"callout\"></text>\n</svg>\n";
+    svg << region_names(ws, frame) << "<text id=\"callout\" class=\"callout\"></text>\n</svg>\n";
     m.svg = svg.str();
     return m;
 }

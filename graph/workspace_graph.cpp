@@ -10,13 +10,13 @@ namespace gr1x {
 namespace {
 
 RegionGraph build_graph(const Workspace& workspace) {
-    const size_t n = workspace.regions.size();
+    const size_t n = workspace.pieces.size();
     RegionGraph g(n);
     for (uint32_t r = 0; r < n; ++r) boost::add_edge(r, r, g);
     for (const auto& [a, b] : workspace.adjacent) {
         if (a >= n || b >= n)
             throw std::invalid_argument("workspace: adjacency " + std::to_string(a) + " - " + std::to_string(b) +
-                                        " names a region beyond the " + std::to_string(n) + " regions");
+                                        " names a piece beyond the " + std::to_string(n) + " pieces");
         if (a != b && !boost::edge(a, b, g).second) boost::add_edge(a, b, g);
     }
     return g;
@@ -50,7 +50,7 @@ void search_from(const RegionGraph& g, uint32_t source, std::vector<uint32_t>& d
 }  // namespace
 
 WorkspaceGraph::WorkspaceGraph(const Workspace& workspace) : graph_(build_graph(workspace)) {
-    for (const auto& region : workspace.regions) names_.push_back(region.name);
+    for (const auto& piece : workspace.pieces) names_.push_back(piece.label);
     distance_.resize(names_.size());
     parent_.resize(names_.size());
     for (uint32_t s = 0; s < names_.size(); ++s) search_from(graph_, s, distance_[s], parent_[s]);

@@ -1,6 +1,7 @@
-// The robot's workspace as a graph: one vertex per region, an edge between adjacent
-// regions and a self-loop at every region (the robot may always stay). Distances count
-// moves between regions; they bound how deep an unrolling must go to reach a region.
+// The robot's workspace as a graph: one vertex per location (a region, or a piece of the
+// decomposed map: Workspace::pieces), an edge between adjacent ones and a self-loop at every
+// one (the robot may always stay). "Region" below means such a location; names are the
+// pieces' labels. Distances count moves; they bound how deep an unrolling must go.
 #pragma once
 
 #include <boost/graph/adjacency_list.hpp>

@@ -67,6 +67,13 @@ Formula Gr1Spec::conjunction(Part p) const {
     return Formula::conj(std::move(fs));
 }
 
+std::string Gr1Spec::value_words(uint32_t var, int32_t value) const {
+    if (workspace && var == workspace->location_var && variables[var].role == VarRole::Location && value >= 0 &&
+        static_cast<size_t>(value) < workspace->pieces.size())
+        return workspace->describe(static_cast<uint32_t>(value));
+    return variables[var].value_name(value);
+}
+
 std::vector<std::string> Gr1Spec::variable_names() const {
     std::vector<std::string> out;
     for (const auto& v : variables) out.push_back(v.name);

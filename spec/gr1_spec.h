@@ -75,6 +75,9 @@ struct Gr1Spec {
     // The conjunction of one part (TRUE when empty).
     [[nodiscard]] Formula conjunction(Part p) const;
     [[nodiscard]] std::vector<std::string> variable_names() const;
+    // How a value reads to the user: for the robot's location on a map, the place in region
+    // words ("kitchen and hall", "free space"); otherwise Variable::value_name.
+    [[nodiscard]] std::string value_words(uint32_t var, int32_t value) const;
 };
 
 // Checks the GR(1) shape and throws SourceError at the offending conjunct:

@@ -52,8 +52,17 @@ std::vector<AutBit> aut_bits(const Gr1Spec& spec, bool env_only) {
     return out;
 }
 
+// The number a value is written as: for the location on a decomposed map, the piece's number
+// in LTLMoP's decomposed map (so LTLMoP reads the region bits as its own); else value - lo.
+int64_t encoded(const Gr1Spec& spec, uint32_t var, int32_t value) {
+    if (spec.workspace && var == spec.workspace->location_var && value >= 0 &&
+        static_cast<size_t>(value) < spec.workspace->pieces.size())
+        return spec.workspace->pieces[static_cast<size_t>(value)].ltlmop_index;
+    return int64_t{value} - spec.variables[var].lo;
+}
+
 int bit_value(const Gr1Spec& spec, const AutBit& b, const Valuation& v) {
-    const int64_t u = int64_t{v[b.var]} - spec.variables[b.var].lo;
+    const int64_t u = encoded(spec, b.var, v[b.var]);
     const uint32_t shift = b.msb_first ? b.width - 1 - b.bit : b.bit;
     return static_cast<int>((u >> shift) & 1);
 }

@@ -13,7 +13,8 @@ namespace gr1x {
 
 // `.aut`: "State N with rank R -> <name:0|1, ...>" then "\tWith successors : a, b" or
 // "\tWith no successors.". Environment variables first, then the system's; Boolean
-// variables by name, the LTLMoP location as bit0..bitk (most significant first), other
+// variables by name, the LTLMoP location as bit0..bitk (most significant first; on a
+// decomposed map the number of the piece in LTLMoP's decomposed map, Piece::ltlmop_index), other
 // integers as slugs' bits x@0.lo.hi, x@1, ... (least significant first).
 std::string strategy_to_aut(const Gr1Spec& spec, const Strategy& s);
 // Ranks "(i,j)"; a deadlock node gets one successor: a node labelled with the input only

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "spec/ltlmop/ltl_spec.h"
+#include "spec/ltlmop/map_workspace.h"
 #include "spec/ltlmop/region_list.h"
 #include "spec/ltlmop/regions_file.h"
 #include "spec/ltlmop/spec_file.h"
@@ -46,7 +47,7 @@ void add_props(const std::vector<Proposition>& props, PropKind kind, Player play
         Variable v = Variable::boolean(p.name, player, role);
         v.declared_at = p.pos;
         const uint32_t var = spec.add_variable(std::move(v));
-        vocab.add(Prop{p.name, kind, var, -1});
+        vocab.add(Prop{p.name, kind, var, {}});
     }
 }
 
@@ -62,16 +63,32 @@ void add_unusable_regions(const RegionsFile& map, Vocabulary& vocab) {
     }
 }
 
-Vocabulary declare(const SpecFile& f, const RegionsFile& map, const RobotRegions& regions, Gr1Spec& spec) {
+// The regions (rooms first, then locative areas, as in the workspace) as propositions over
+// the location variable, whose values are the workspace's pieces.
+void add_regions(const MapWorkspace& mw, size_t rooms, Vocabulary& vocab) {
+    const auto values_of = [&mw](size_t i) {
+        const auto& p = mw.workspace.regions[i].pieces;
+        return std::vector<int32_t>(p.begin(), p.end());
+    };
+    for (size_t i = 0; i < rooms; ++i)
+        vocab.add(Prop{mw.workspace.regions[i].name, PropKind::Region, vocab.location_var(), values_of(i)});
+    for (size_t k = 0; k < mw.locatives.size(); ++k)
+        for (const auto& n : mw.locatives[k].phrases())
+            vocab.add(Prop{n, PropKind::Region, vocab.location_var(), values_of(rooms + k)});
+}
+
+Vocabulary declare(const SpecFile& f, const RegionsFile& map, const RobotRegions& regions, const MapWorkspace& mw,
+                   Gr1Spec& spec) {
     Vocabulary vocab;
     add_props(f.sensors, PropKind::Sensor, Player::Env, VarRole::Sensor, regions, spec, vocab);
     add_props(f.actions, PropKind::Action, Player::Sys, VarRole::Action, regions, spec, vocab);
     add_props(f.customs, PropKind::Custom, Player::Sys, VarRole::Custom, regions, spec, vocab);
-    Variable loc = Variable::enumeration("region", Player::Sys, regions.names, VarRole::Location);
+    std::vector<std::string> labels;
+    for (const Piece& p : mw.workspace.pieces) labels.push_back(p.label);
+    Variable loc = Variable::enumeration("region", Player::Sys, labels, VarRole::Location);
     loc.declared_at = SourcePos{map.path, map.regions_line, 1};
     vocab.set_location_var(spec.add_variable(std::move(loc)));
-    for (size_t i = 0; i < regions.size(); ++i)
-        vocab.add(Prop{regions.names[i], PropKind::Region, vocab.location_var(), static_cast<int32_t>(i)});
+    add_regions(mw, regions.size(), vocab);
     add_unusable_regions(map, vocab);
     return vocab;
 }
@@ -94,14 +111,16 @@ Gr1Spec parse_ltlmop(std::string_view spec_text, const std::string& spec_path, c
     spec.source = spec_path;
     spec.warnings = f.warnings;
     add_option_warnings(f, spec);
-    const RobotRegions regions = robot_regions(map, f, spec.warnings);
-    const Vocabulary vocab = declare(f, map, regions, spec);
-    spec.workspace = make_workspace(map, regions, vocab.location_var());
+    const RobotRegions regions = robot_regions(map);
+    MapWorkspace mw = build_workspace(map, regions, f, spec.warnings);
+    const Vocabulary vocab = declare(f, map, regions, mw, spec);
+    mw.workspace.location_var = vocab.location_var();
     if (f.options.parser == "ltl")
-        translate_ltl(f.spec, spec_path, vocab, *spec.workspace, spec);
+        translate_ltl(f.spec, spec_path, vocab, mw.workspace, spec);
     else
         translate_structured_english(f.spec, spec_path, vocab, spec);
-    for (auto& c : topology_conjuncts(*spec.workspace, map, regions)) spec.part(Part::SysTrans).push_back(std::move(c));
+    spec.workspace = std::move(mw.workspace);
+    for (auto& c : topology_conjuncts(*spec.workspace, map)) spec.part(Part::SysTrans).push_back(std::move(c));
     validate(spec, false);
     return spec;
 }

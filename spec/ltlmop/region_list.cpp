@@ -16,52 +16,54 @@ std::string join(const std::vector<std::string>& items) {
     return out;
 }
 
-const std::string kUnsupported =
-    "gr1x does not redo LTLMoP's geometric decomposition yet; it reads maps whose regions do not overlap";
+// Why a non-identity mapping cannot be followed.
+std::string cannot(const std::string& why) {
+    return why + ", so gr1x cannot redo LTLMoP's decomposition; give the map a 'boundary' region and polygons, "
+                 "or make its regions the pieces";
+}
 
-void check_entry(const MappingEntry& e, const RegionsFile& map, const RobotRegions& robot) {
+void check_entry(const MappingEntry& e, const RegionsFile& map, const RobotRegions& robot, const std::string& why) {
     const std::string& name = e.region;
     if (iequals(name, "others")) {
         if (!e.pieces.empty())
             throw SourceError(e.pos,
                               "RegionMapping gives 'others' (free space no region covers) the pieces " +
-                                  join(e.pieces) + "; that is not supported yet",
-                              kUnsupported);
+                                  join(e.pieces),
+                              cannot(why));
         return;
     }
     if (name.find('$') != std::string::npos)
-        throw SourceError(e.pos, "locative region '" + printable(name) + "' in RegionMapping is not supported yet",
-                          "near, within and between need LTLMoP's geometric decomposition");
+        throw SourceError(e.pos, "RegionMapping has the locative area '" + printable(name) + "'", cannot(why));
     bool known = false;
     for (const auto& n : robot.names) known = known || n == name;
     if (!known) {
         const auto i = map.find(name);
-        const std::string why = !i                                  ? "which is not a region of " + map.path
-                                : is_boundary(map.regions[*i].name) ? "which is the workspace boundary"
-                                                                    : "which is an obstacle";
-        throw SourceError(e.pos, "RegionMapping names '" + printable(name) + "', " + why,
+        const std::string what = !i                                  ? "which is not a region of " + map.path
+                                 : is_boundary(map.regions[*i].name) ? "which is the workspace boundary"
+                                                                     : "which is an obstacle";
+        throw SourceError(e.pos, "RegionMapping names '" + printable(name) + "', " + what,
                           "the map was changed after the spec was last compiled; fix or remove the RegionMapping");
     }
     if (e.pieces.size() != 1)
         throw SourceError(e.pos,
                           "region '" + name + "' is mapped to " + std::to_string(e.pieces.size()) + " pieces (" +
-                              join(e.pieces) + "); that is not supported yet",
-                          kUnsupported);
+                              join(e.pieces) + ")",
+                          cannot(why));
 }
 
-void check_mapping(const SpecFile& spec, const RegionsFile& map, const RobotRegions& robot) {
+void check_mapping(const SpecFile& spec, const RegionsFile& map, const RobotRegions& robot, const std::string& why) {
     std::map<std::string, const MappingEntry*> by_piece;
     std::map<std::string, const MappingEntry*> by_region;
     for (const auto& e : spec.region_mapping) {
-        check_entry(e, map, robot);
+        check_entry(e, map, robot, why);
         if (iequals(e.region, "others")) continue;
         if (const auto [it, fresh] = by_region.emplace(e.region, &e); !fresh)
             throw SourceError(e.pos, "RegionMapping lists '" + e.region + "' twice");
         if (const auto [it, fresh] = by_piece.emplace(e.pieces[0], &e); !fresh)
             throw SourceError(e.pos,
                               "regions '" + it->second->region + "' and '" + e.region + "' share the piece " +
-                                  e.pieces[0] + " (they overlap); that is not supported yet",
-                              kUnsupported);
+                                  e.pieces[0] + " (they overlap)",
+                              cannot(why));
     }
     for (const auto& n : robot.names)
         if (by_region.count(n) == 0)
@@ -72,7 +74,7 @@ void check_mapping(const SpecFile& spec, const RegionsFile& map, const RobotRegi
 
 }  // namespace
 
-RobotRegions robot_regions(const RegionsFile& map, const SpecFile& spec, std::vector<std::string>& warnings) {
+RobotRegions robot_regions(const RegionsFile& map) {
     RobotRegions robot;
     for (uint32_t i = 0; i < map.regions.size(); ++i) {
         const RegionShape& r = map.regions[i];
@@ -86,15 +88,18 @@ RobotRegions robot_regions(const RegionsFile& map, const SpecFile& spec, std::ve
     if (robot.names.empty())
         throw SourceError(SourcePos{map.path, map.regions_line, 0}, "the map has no region the robot can be in",
                           "'boundary' and obstacles do not count");
-    if (!spec.options.decompose) return robot;
-    if (spec.has_region_mapping && !spec.region_mapping.empty()) {
-        check_mapping(spec, map, robot);
-    } else {
-        warnings.push_back(SourcePos{spec.path, 0, 0}.to_string() +
-                           ": warning: decompose is on but the spec has no RegionMapping; gr1x assumes that the "
-                           "regions do not overlap");
-    }
     return robot;
+}
+
+void check_identity_mapping(const SpecFile& spec, const RegionsFile& map, const RobotRegions& robot,
+                            const std::string& why, std::vector<std::string>& warnings) {
+    if (spec.has_region_mapping && !spec.region_mapping.empty()) {
+        check_mapping(spec, map, robot, why);
+        return;
+    }
+    warnings.push_back(SourcePos{spec.path, 0, 0}.to_string() + ": warning: decompose is on but " + why +
+                       " and the spec has no RegionMapping; gr1x takes the regions as they are and assumes that they "
+                       "do not overlap");
 }
 
 }  // namespace gr1x::ltlmop

@@ -34,12 +34,15 @@ Eigen::Vector2d point(const json& j, const RegionContext& ctx, const char* key) 
     return p;
 }
 
+// A list of points; `may_be_empty` for the outline of a topology-only map (LTLMoP's
+// converted .topo files: Transitions, but no geometry).
 std::vector<Eigen::Vector2d> ring(const json& j, const Eigen::Vector2d& origin, const RegionContext& ctx,
-                                  const char* key) {
+                                  const char* key, bool may_be_empty = false) {
     if (!j.is_array()) ctx.fail(std::string("'") + key + "' must be a list of [x, y] points");
     std::vector<Eigen::Vector2d> out;
     for (const auto& p : j) out.push_back(origin + point(p, ctx, key));
-    if (out.size() < 3) ctx.fail(std::string("'") + key + "' needs at least 3 vertices");
+    if (out.size() < 3 && !(out.empty() && may_be_empty))
+        ctx.fail(std::string("'") + key + "' needs at least 3 vertices");
     return out;
 }
 
@@ -77,7 +80,7 @@ RegionShape region(const json& obj, const RegionContext& ctx) {
         r.polygon = rectangle(obj, origin, ctx);
     } else if (type == "poly") {
         if (!obj.contains("points")) ctx.fail("a poly needs 'points'");
-        r.polygon = ring(obj["points"], origin, ctx, "points");
+        r.polygon = ring(obj["points"], origin, ctx, "points", true);
     } else {
         ctx.fail("'type' must be \"poly\" or \"rect\", not '" + printable(type) + "'");
     }

@@ -2,6 +2,7 @@
 // initial conditions and the unconditional safety and liveness forms (2.3).
 #include "spec/ltlmop/structured_english.h"
 
+#include "spec/ltlmop/locatives.h"
 #include "spec/ltlmop/text_util.h"
 #include "spec/ltlmop/translator.h"
 
@@ -62,7 +63,7 @@ void Translator::translate(const SpecLine& line) {
     if (cleaned.size() > kMaxSentence)
         s.fail(line.indent + 1, "the sentence is too long (" + std::to_string(cleaned.size()) +
                                     " characters; at most " + std::to_string(kMaxSentence) + ")");
-    dispatch(lex(cleaned, line.indent + 1, s));
+    dispatch(merge_locatives(lex(cleaned, line.indent + 1, s), vocab_, s));
     sentence_ = nullptr;
 }
 

@@ -65,11 +65,21 @@ std::vector<std::pair<uint32_t, uint32_t>> from_transitions(const RegionsFile& m
 }
 
 // "from porch the robot may stay or move to living, kitchen"
-std::string describe(const Workspace& ws, uint32_t r) {
-    std::string s = "from " + ws.regions[r].name + " the robot may stay";
-    const auto ns = ws.neighbours(r);
-    for (size_t k = 0; k < ns.size(); ++k) s += (k == 0 ? " or move to " : ", ") + ws.regions[ns[k]].name;
+std::string describe(const Workspace& ws, uint32_t p) {
+    std::string s = "from " + ws.describe(p) + " the robot may stay";
+    const auto ns = ws.neighbours(p);
+    for (size_t k = 0; k < ns.size(); ++k) s += (k == 0 ? " or move to " : ", ") + ws.describe(ns[k]);
     return s;
+}
+
+// Where the piece is defined: its first region's definition, or the boundary's.
+SourcePos position_of(const Workspace& ws, const RegionsFile& map, uint32_t p) {
+    const auto& regions = ws.pieces[p].regions;
+    for (const uint32_t r : regions)
+        if (const auto i = map.find(ws.regions[r].name)) return map.regions[*i].pos;
+    for (const auto& r : map.regions)
+        if (is_boundary(r.name)) return r.pos;
+    return SourcePos{map.path, map.regions_line, 0};
 }
 
 }  // namespace
@@ -78,30 +88,19 @@ std::vector<std::pair<uint32_t, uint32_t>> adjacency(const RegionsFile& map, con
     return map.has_transitions ? from_transitions(map, robot) : from_faces(map, robot);
 }
 
-Workspace make_workspace(const RegionsFile& map, const RobotRegions& robot, uint32_t location_var) {
-    Workspace ws;
-    for (const uint32_t i : robot.file_index) {
-        const RegionShape& r = map.regions[i];
-        ws.regions.push_back(Region{r.name, r.polygon, r.holes, r.color});
-    }
-    ws.adjacent = adjacency(map, robot);
-    ws.location_var = location_var;
-    return ws;
-}
-
-std::vector<Conjunct> topology_conjuncts(const Workspace& ws, const RegionsFile& map, const RobotRegions& robot) {
+std::vector<Conjunct> topology_conjuncts(const Workspace& ws, const RegionsFile& map) {
     std::vector<Conjunct> out;
     const uint32_t loc = ws.location_var;
-    for (uint32_t r = 0; r < ws.regions.size(); ++r) {
+    for (uint32_t r = 0; r < ws.pieces.size(); ++r) {
         std::vector<Formula> moves{Formula::equals({loc, true}, static_cast<int32_t>(r))};
         for (const uint32_t n : ws.neighbours(r))
             moves.push_back(Formula::equals({loc, true}, static_cast<int32_t>(n)));
         Provenance p;
         p.part = Part::SysTrans;
         p.origin = Origin::Topology;
-        p.pos = map.regions[robot.file_index[r]].pos;
+        p.pos = position_of(ws, map, r);
         p.sentence = describe(ws, r);
-        p.region = ws.regions[r].name;
+        p.region = ws.pieces[r].label;
         out.push_back(Conjunct{
             Formula::implies(Formula::equals({loc, false}, static_cast<int32_t>(r)), Formula::disj(std::move(moves))),
             std::move(p)});

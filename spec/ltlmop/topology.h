@@ -1,5 +1,5 @@
-// The workspace the robot moves in: its regions with their shapes, which regions touch,
-// and the topology guarantee ("from r the robot stays in r or moves to a neighbour").
+// Which regions of a map touch, and the topology guarantee ("from a piece the robot stays
+// there or moves to a neighbouring piece").
 #pragma once
 
 #include <string>
@@ -19,13 +19,10 @@ namespace gr1x::ltlmop {
 // included; touching at one vertex is not adjacency).
 [[nodiscard]] std::vector<std::pair<uint32_t, uint32_t>> adjacency(const RegionsFile& map, const RobotRegions& robot);
 
-// The Workspace of the spec: the robot regions in domain order with their polygons.
-[[nodiscard]] Workspace make_workspace(const RegionsFile& map, const RobotRegions& robot, uint32_t location_var);
-
-// One sys-trans conjunct per region r: `region = r -> (region' = r | region' = n1 | ...)`
+// One sys-trans conjunct per piece p: `region = p -> (region' = p | region' = n1 | ...)`
 // (staying first, then the neighbours in domain order), Origin::Topology, positioned at the
-// region's definition in the .regions file.
-[[nodiscard]] std::vector<Conjunct> topology_conjuncts(const Workspace& ws, const RegionsFile& map,
-                                                       const RobotRegions& robot);
+// definition in the .regions file of the first region p lies in (of the boundary for free
+// space).
+[[nodiscard]] std::vector<Conjunct> topology_conjuncts(const Workspace& ws, const RegionsFile& map);
 
 }  // namespace gr1x::ltlmop

@@ -48,7 +48,11 @@ std::vector<const Prop*> Vocabulary::of_kind(PropKind k) const {
 }
 
 Formula Vocabulary::formula(const Prop& p, bool next) const {
-    if (p.kind == PropKind::Region) return Formula::equals({location_var_, next}, p.value);
+    if (p.kind == PropKind::Region) {
+        std::vector<Formula> in;
+        for (const int32_t v : p.values) in.push_back(Formula::equals({location_var_, next}, v));
+        return Formula::disj(std::move(in));
+    }
     return Formula::atom({p.var, next});
 }
 

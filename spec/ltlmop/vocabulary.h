@@ -25,8 +25,8 @@ enum class PropKind : uint8_t { Sensor, Action, Custom, Region };
 struct Prop {
     std::string name;
     PropKind kind = PropKind::Sensor;
-    uint32_t var = 0;    // index of the variable in the spec
-    int32_t value = -1;  // Region: the value of the location variable
+    uint32_t var = 0;             // index of the variable in the spec
+    std::vector<int32_t> values;  // Region: the values of the location variable (the pieces) it covers
 };
 
 class Vocabulary {
@@ -52,7 +52,8 @@ public:
     [[nodiscard]] std::vector<const Prop*> of_kind(PropKind k) const;
     [[nodiscard]] uint32_t location_var() const { return location_var_; }
 
-    // The proposition as a formula: the Boolean variable, or `region = r`; primed if `next`.
+    // The proposition as a formula: the Boolean variable, or `region = r` (a disjunction
+    // over the region's pieces); primed if `next`.
     [[nodiscard]] Formula formula(const Prop& p, bool next) const;
     // `region' = region`: the robot stays where it is.
     [[nodiscard]] Formula stay() const;

@@ -1,0 +1,215 @@
+#include "spec/ltlmop/decomposition.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "spec/ltlmop/convex_partition.h"
+#include "spec/ltlmop/python_dict_order.h"
+#include "spec/ltlmop/shared_borders.h"
+
+namespace gr1x::ltlmop {
+
+namespace {
+
+// LTLMoP drops a piece whose area is below this fraction of the largest piece's.
+constexpr double kSliver = 1e-7;
+// Vertices whose turn has a smaller sine are on a straight line (LTLMoP prunes them).
+constexpr double kStraight = 1e-9;
+
+struct RawPiece {
+    std::string name;
+    Shape shape;
+    std::vector<uint32_t> areas;
+};
+
+// The rings a ring falls into when it touches itself at a repeated vertex.
+void split_at_repeats(const Ring& ring, std::vector<Ring>& out) {
+    for (size_t i = 0; i < ring.size(); ++i)
+        for (size_t j = i + 1; j < ring.size(); ++j) {
+            if (ring[i] != ring[j]) continue;
+            const Ring loop(ring.begin() + static_cast<std::ptrdiff_t>(i), ring.begin() + static_cast<std::ptrdiff_t>(j));
+            Ring rest(ring.begin(), ring.begin() + static_cast<std::ptrdiff_t>(i));
+            rest.insert(rest.end(), ring.begin() + static_cast<std::ptrdiff_t>(j), ring.end());
+            split_at_repeats(loop, out);
+            split_at_repeats(rest, out);
+            return;
+        }
+    if (ring.size() >= 3) out.push_back(ring);
+}
+
+Ring without_straight_vertices(Ring r) {
+    bool changed = true;
+    while (changed && r.size() > 3) {
+        changed = false;
+        for (size_t i = 0; i < r.size() && r.size() > 3; ++i) {
+            const Eigen::Vector2d& a = r[(i + r.size() - 1) % r.size()];
+            const Eigen::Vector2d& b = r[i];
+            const Eigen::Vector2d& c = r[(i + 1) % r.size()];
+            const Eigen::Vector2d u = b - a;
+            const Eigen::Vector2d v = c - b;
+            const double sine = u.x() * v.y() - u.y() * v.x();
+            if (b == a || std::abs(sine) <= kStraight * u.norm() * v.norm()) {
+                r.erase(r.begin() + static_cast<std::ptrdiff_t>(i));
+                changed = true;
+            }
+        }
+    }
+    return r;
+}
+
+Shape pruned(const Shape& s) {
+    Shape out{without_straight_vertices(s.outer), {}};
+    for (const Ring& h : s.holes) out.holes.push_back(without_straight_vertices(h));
+    return out;
+}
+
+// Left to right, then top to bottom: the order in which one cell's pieces are numbered.
+bool before(const Shape& a, const Shape& b) {
+    const auto key = [](const Shape& s) {
+        Eigen::Vector2d m = s.outer.front();
+        for (const auto& p : s.outer) m = m.cwiseMin(p);
+        return std::pair(m.x(), m.y());
+    };
+    return key(a) < key(b);
+}
+
+// Cuts the boundary by every area in LTLMoP's order and numbers the pieces.
+class Cutter {
+public:
+    explicit Cutter(const DecompositionInput& in) : in_(in) {
+        order_.resize(in.areas.size());
+        std::iota(order_.begin(), order_.end(), 0U);
+        std::sort(order_.begin(), order_.end(),
+                  [&in](uint32_t a, uint32_t b) { return in.areas[a].name < in.areas[b].name; });
+        for (const MapArea& a : in.areas) boxes_.push_back(a.area.bounds());
+    }
+
+    std::vector<RawPiece> run(uint32_t& count) {
+        std::vector<uint32_t> inside;
+        cut(in_.boundary, 0, inside, count);
+        return std::move(out_);
+    }
+
+private:
+    void cut(const PolygonSet& cell, size_t depth, std::vector<uint32_t>& inside, uint32_t& count) {
+        if (depth == order_.size()) return emit(cell, inside, count);
+        const uint32_t a = order_[depth];
+        const PolygonSet& area = in_.areas[a].area;
+        if (area.empty() || !cell.bounds().intersects(boxes_[a])) return cut(cell, depth + 1, inside, count);
+        if (const PolygonSet outside = cell - area; !outside.empty()) cut(outside, depth + 1, inside, count);
+        if (const PolygonSet within = cell & area; !within.empty()) {
+            inside.push_back(a);
+            cut(within, depth + 1, inside, count);
+            inside.pop_back();
+        }
+    }
+
+    void emit(const PolygonSet& cell, const std::vector<uint32_t>& inside, uint32_t& count) {
+        std::vector<uint32_t> areas = inside;
+        std::sort(areas.begin(), areas.end());
+        std::vector<Shape> shapes;
+        for (const Shape& s : cell.shapes()) {
+            std::vector<Ring> rings;
+            split_at_repeats(s.outer, rings);
+            for (const Ring& r : rings) {
+                if (rings.size() == 1) {
+                    shapes.push_back(s);
+                    continue;
+                }
+                PolygonSet part = PolygonSet::of(r);
+                for (const Ring& h : s.holes) part = part - PolygonSet::of(h);
+                for (const Shape& p : part.shapes()) shapes.push_back(p);
+            }
+        }
+        std::stable_sort(shapes.begin(), shapes.end(), before);
+        for (Shape& s : shapes) out_.push_back(RawPiece{"p" + std::to_string(count++), pruned(s), areas});
+    }
+
+    const DecompositionInput& in_;
+    std::vector<uint32_t> order_;
+    std::vector<Eigen::AlignedBox2d> boxes_;
+    std::vector<RawPiece> out_;
+};
+
+// LTLMoP's removeSmallRegions: pieces below kSliver of the largest go.
+void drop_slivers(std::vector<RawPiece>& pieces, PythonDictOrder& dict) {
+    double largest = 0;
+    for (const RawPiece& p : pieces) largest = std::max(largest, shape_area(p.shape));
+    std::vector<RawPiece> kept;
+    for (RawPiece& p : pieces) {
+        if (shape_area(p.shape) < kSliver * largest)
+            dict.erase(p.name);
+        else
+            kept.push_back(std::move(p));
+    }
+    pieces = std::move(kept);
+}
+
+// LTLMoP's convexify: in dictionary order, a piece that falls into several convex parts is
+// replaced by them, numbered on; the rest keep their names.
+std::vector<RawPiece> convexified(std::vector<RawPiece> pieces, const PythonDictOrder& dict, uint32_t& count,
+                                  PythonDictOrder& out_dict) {
+    std::vector<RawPiece> out;
+    for (const std::string& name : dict.keys()) {
+        auto it = std::find_if(pieces.begin(), pieces.end(), [&name](const RawPiece& p) { return p.name == name; });
+        const std::vector<Ring> parts = convex_partition(it->shape);
+        if (parts.size() <= 1) {
+            out_dict.insert(name);
+            if (parts.size() == 1) it->shape = Shape{parts[0], {}};
+            out.push_back(std::move(*it));
+            continue;
+        }
+        for (const Ring& r : parts) {
+            RawPiece p{"p" + std::to_string(count++), Shape{r, {}}, it->areas};
+            out_dict.insert(p.name);
+            out.push_back(std::move(p));
+        }
+    }
+    return out;
+}
+
+bool in_obstacle(const RawPiece& p, const DecompositionInput& in) {
+    return std::any_of(p.areas.begin(), p.areas.end(), [&in](uint32_t a) { return in.areas[a].obstacle; });
+}
+
+double scale_of(const DecompositionInput& in) {
+    const Eigen::AlignedBox2d b = in.boundary.bounds();
+    return b.isEmpty() ? 1.0 : std::max(1.0, b.sizes().norm());
+}
+
+}  // namespace
+
+std::vector<uint32_t> Decomposition::others() const {
+    std::vector<uint32_t> out;
+    for (uint32_t i = 0; i < pieces.size(); ++i)
+        if (pieces[i].areas.empty()) out.push_back(i);
+    return out;
+}
+
+Decomposition decompose(const DecompositionInput& input) {
+    uint32_t count = 1;
+    std::vector<RawPiece> raw = Cutter(input).run(count);
+    PythonDictOrder dict;
+    for (const RawPiece& p : raw) dict.insert(p.name);
+    drop_slivers(raw, dict);
+    PythonDictOrder final_dict;
+    if (input.convexify)
+        raw = convexified(std::move(raw), dict, count, final_dict);
+    else
+        final_dict = dict;
+    Decomposition d;
+    d.pieces_of.resize(input.areas.size());
+    for (const std::string& name : final_dict.keys()) {
+        const auto it = std::find_if(raw.begin(), raw.end(), [&name](const RawPiece& p) { return p.name == name; });
+        if (it == raw.end() || in_obstacle(*it, input)) continue;
+        for (const uint32_t a : it->areas) d.pieces_of[a].push_back(static_cast<uint32_t>(d.pieces.size()));
+        d.pieces.push_back(MapPiece{it->name, std::move(it->shape), it->areas});
+    }
+    std::vector<Shape> shapes;
+    for (const MapPiece& p : d.pieces) shapes.push_back(p.shape);
+    d.adjacent = shared_borders(shapes, 1e-6 * scale_of(input));
+    return d;
+}
+
+}  // namespace gr1x::ltlmop

@@ -1,0 +1,292 @@
+// LTLMoP's map decomposition (spec/ltlmop/decomposition.h) on hand-made maps: invariants
+// that every decomposition must keep (the pieces tile the free part of the boundary, are
+// disjoint and convex, and lie in exactly the areas they list), known answers that follow
+// from the geometry (a region crossed by another falls in two; point contact is not
+// adjacency; a square ring needs at least four convex pieces) and from LTLMoP's numbering
+// rule (areas in sorted name order, each excluded before included), and Python 2's dict
+// order checked against a map that LTLMoP itself decomposed.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "spec/ltlmop/convex_partition.h"
+#include "spec/ltlmop/decomposition.h"
+#include "spec/ltlmop/locative_areas.h"
+#include "spec/ltlmop/python_dict_order.h"
+
+namespace gr1x::ltlmop {
+namespace {
+
+Ring rect(double x, double y, double w, double h) { return {{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}}; }
+
+MapArea area(const std::string& name, const Ring& r, bool obstacle = false) {
+    return MapArea{name, PolygonSet::of(r), obstacle};
+}
+
+PolygonSet piece_set(const MapPiece& p) { return PolygonSet::of(p.shape); }
+
+double overlap(const PolygonSet& a, const PolygonSet& b) { return (a & b).area(); }
+
+// The invariants of every decomposition of `in` (with `slack`: the area LTLMoP may drop as slivers).
+void expect_invariants(const DecompositionInput& in, const Decomposition& d, double slack = 1e-6) {
+    PolygonSet free = in.boundary;
+    for (const MapArea& a : in.areas)
+        if (a.obstacle) free = free - a.area;
+    PolygonSet all;
+    double sum = 0;
+    for (size_t i = 0; i < d.pieces.size(); ++i) {
+        const PolygonSet pi = piece_set(d.pieces[i]);
+        EXPECT_GT(pi.area(), 0) << d.pieces[i].name;
+        if (in.convexify) {
+            EXPECT_TRUE(d.pieces[i].shape.holes.empty()) << d.pieces[i].name;
+            EXPECT_TRUE(is_convex(d.pieces[i].shape.outer)) << d.pieces[i].name;
+        }
+        for (size_t j = i + 1; j < d.pieces.size(); ++j)
+            EXPECT_LT(overlap(pi, piece_set(d.pieces[j])), 1e-6) << d.pieces[i].name << " " << d.pieces[j].name;
+        sum += pi.area();
+        all = all | pi;
+        EXPECT_LT((pi - free).area(), 1e-6) << d.pieces[i].name << " leaves the free part of the boundary";
+    }
+    EXPECT_NEAR(sum, free.area(), slack) << "the areas of the pieces add up to the free part of the boundary";
+    EXPECT_NEAR(all.area(), free.area(), slack) << "the pieces cover the free part of the boundary";
+    ASSERT_EQ(d.pieces_of.size(), in.areas.size());
+    for (size_t a = 0; a < in.areas.size(); ++a) {
+        if (in.areas[a].obstacle) {
+            EXPECT_TRUE(d.pieces_of[a].empty()) << in.areas[a].name;
+            continue;
+        }
+        double inside = 0;
+        for (const uint32_t p : d.pieces_of[a]) {
+            inside += piece_set(d.pieces[p]).area();
+            EXPECT_NEAR(overlap(piece_set(d.pieces[p]), in.areas[a].area), piece_set(d.pieces[p]).area(), 1e-6)
+                << d.pieces[p].name << " lies in " << in.areas[a].name;
+        }
+        EXPECT_NEAR(inside, (in.areas[a].area & free).area(), slack) << in.areas[a].name;
+        for (size_t p = 0; p < d.pieces.size(); ++p)
+            if (std::find(d.pieces_of[a].begin(), d.pieces_of[a].end(), p) == d.pieces_of[a].end())
+                EXPECT_LT(overlap(piece_set(d.pieces[p]), in.areas[a].area), 1e-6)
+                    << d.pieces[p].name << " is not in " << in.areas[a].name;
+    }
+}
+
+std::vector<std::string> names_of(const Decomposition& d, const std::vector<uint32_t>& pieces) {
+    std::vector<std::string> out;
+    for (const uint32_t p : pieces) out.push_back(d.pieces[p].name);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+bool adjacent(const Decomposition& d, uint32_t a, uint32_t b) {
+    const auto key = std::minmax(a, b);
+    return std::find(d.adjacent.begin(), d.adjacent.end(), std::pair(key.first, key.second)) != d.adjacent.end();
+}
+
+TEST(Decomposition, OverlappingRegionsSplitIntoThreePiecesNumberedAsLtlmop) {
+    // b is listed first, but LTLMoP sorts the names: a, b; subsets (a, b) in the order
+    // 00 (free space: empty here), 01 (b only) = p1, 10 (a only) = p2, 11 (both) = p3.
+    DecompositionInput in{PolygonSet::of(rect(0, 0, 100, 40)),
+                          {area("b", rect(40, 0, 60, 40)), area("a", rect(0, 0, 60, 40))},
+                          true};
+    const Decomposition d = decompose(in);
+    expect_invariants(in, d);
+    ASSERT_EQ(d.pieces.size(), 3u);
+    EXPECT_EQ(names_of(d, d.pieces_of[0]), (std::vector<std::string>{"p1", "p3"}));
+    EXPECT_EQ(names_of(d, d.pieces_of[1]), (std::vector<std::string>{"p2", "p3"}));
+    EXPECT_TRUE(d.others().empty());
+    const auto find = [&d](const std::string& n) {
+        for (uint32_t i = 0; i < d.pieces.size(); ++i)
+            if (d.pieces[i].name == n) return i;
+        return 99U;
+    };
+    EXPECT_TRUE(adjacent(d, find("p1"), find("p3")));
+    EXPECT_TRUE(adjacent(d, find("p2"), find("p3")));
+    EXPECT_FALSE(adjacent(d, find("p1"), find("p2"))) << "b only and a only do not touch";
+}
+
+TEST(Decomposition, FreeSpaceIsTheFirstSubsetAndGetsPieceOne) {
+    DecompositionInput in{PolygonSet::of(rect(0, 0, 100, 40)), {area("room", rect(0, 0, 50, 40))}, true};
+    const Decomposition d = decompose(in);
+    expect_invariants(in, d);
+    ASSERT_EQ(d.others().size(), 1u);
+    EXPECT_EQ(d.pieces[d.others()[0]].name, "p1");
+    EXPECT_EQ(names_of(d, d.pieces_of[0]), (std::vector<std::string>{"p2"}));
+    EXPECT_EQ(d.adjacent.size(), 1u);
+}
+
+TEST(Decomposition, ARegionInsideAnotherMakesARingOfAtLeastFourConvexPieces) {
+    DecompositionInput in{PolygonSet::of(rect(0, 0, 100, 100)),
+                          {area("outer", rect(0, 0, 100, 100)), area("inner", rect(40, 40, 20, 20))},
+                          true};
+    const Decomposition d = decompose(in);
+    expect_invariants(in, d);
+    EXPECT_EQ(d.pieces_of[1].size(), 1u);
+    // Both pieces lists hold the inner square; the ring around it is outer's alone.
+    EXPECT_GE(d.pieces_of[0].size(), 1u + 4u) << "a square ring needs at least four convex pieces";
+    for (const uint32_t p : d.pieces_of[0])
+        if (p != d.pieces_of[1][0]) EXPECT_EQ(d.pieces[p].areas, (std::vector<uint32_t>{0}));
+    bool inner_touches_ring = false;
+    for (const uint32_t p : d.pieces_of[0])
+        inner_touches_ring = inner_touches_ring || (p != d.pieces_of[1][0] && adjacent(d, p, d.pieces_of[1][0]));
+    EXPECT_TRUE(inner_touches_ring);
+}
+
+TEST(Decomposition, WithoutConvexifyTheRingStaysOnePieceWithAHole) {
+    DecompositionInput in{PolygonSet::of(rect(0, 0, 100, 100)),
+                          {area("outer", rect(0, 0, 100, 100)), area("inner", rect(40, 40, 20, 20))},
+                          false};
+    const Decomposition d = decompose(in);
+    expect_invariants(in, d);
+    ASSERT_EQ(d.pieces.size(), 2u);
+    size_t holes = 0;
+    for (const MapPiece& p : d.pieces) holes += p.shape.holes.size();
+    EXPECT_EQ(holes, 1u);
+    EXPECT_EQ(d.adjacent.size(), 1u) << "a hole's edges count as border";
+}
+
+TEST(Decomposition, AHoleOfARegionIsFreeSpace) {
+    DecompositionInput in{PolygonSet::of(rect(0, 0, 100, 100)), {}, true};
+    in.areas.push_back(MapArea{"garden", PolygonSet::of(rect(0, 0, 100, 100), {rect(30, 30, 40, 40)}), false});
+    const Decomposition d = decompose(in);
+    expect_invariants(in, d);
+    ASSERT_EQ(d.others().size(), 1u);
+    EXPECT_NEAR(piece_set(d.pieces[d.others()[0]]).area(), 1600, 1e-6);
+    EXPECT_GE(d.pieces_of[0].size(), 4u);
+}
+
+TEST(Decomposition, ARegionCrossedByAnotherFallsInTwo) {
+    DecompositionInput in{PolygonSet::of(rect(0, 0, 100, 100)),
+                          {area("road", rect(0, 40, 100, 20)), area("river", rect(40, 0, 20, 100))},
+                          true};
+    const Decomposition d = decompose(in);
+    expect_invariants(in, d);
+    // road alone: west and east of the river; river alone: north and south; one crossing.
+    size_t road_only = 0;
+    size_t river_only = 0;
+    size_t both = 0;
+    for (const MapPiece& p : d.pieces) {
+        road_only += p.areas == std::vector<uint32_t>{0};
+        river_only += p.areas == std::vector<uint32_t>{1};
+        both += p.areas.size() == 2;
+    }
+    EXPECT_EQ(road_only, 2u);
+    EXPECT_EQ(river_only, 2u);
+    EXPECT_EQ(both, 1u);
+    EXPECT_EQ(d.others().size(), 4u) << "the four corners of free space";
+}
+
+TEST(Decomposition, TouchingAtAPointIsNotAdjacent) {
+    DecompositionInput in{PolygonSet::of(rect(0, 0, 100, 100)),
+                          {area("nw", rect(0, 0, 50, 50)), area("se", rect(50, 50, 50, 50))},
+                          false};
+    const Decomposition d = decompose(in);
+    expect_invariants(in, d);
+    ASSERT_EQ(d.pieces_of[0].size(), 1u);
+    ASSERT_EQ(d.pieces_of[1].size(), 1u);
+    EXPECT_FALSE(adjacent(d, d.pieces_of[0][0], d.pieces_of[1][0]));
+    ASSERT_EQ(d.others().size(), 2u) << "free space touches itself only at the centre point: two pieces";
+    for (const uint32_t f : d.others()) {
+        EXPECT_TRUE(adjacent(d, f, d.pieces_of[0][0]));
+        EXPECT_TRUE(adjacent(d, f, d.pieces_of[1][0]));
+    }
+    EXPECT_FALSE(adjacent(d, d.others()[0], d.others()[1]));
+}
+
+TEST(Decomposition, ANonConvexRegionIsCutIntoConvexPieces) {
+    const Ring l{{0, 0}, {60, 0}, {60, 20}, {20, 20}, {20, 60}, {0, 60}};  // an L: one notch
+    DecompositionInput in{PolygonSet::of(l), {area("ell", l)}, true};
+    const Decomposition d = decompose(in);
+    expect_invariants(in, d);
+    EXPECT_EQ(d.pieces_of[0].size(), 2u) << "one notch, one cut";
+    EXPECT_EQ(d.adjacent.size(), 1u);
+}
+
+TEST(Decomposition, SliversAreDroppedAsLtlmopDropsThem) {
+    // The room leaves a strip of 1000 x 1e-5 free: below 1e-7 of the largest piece's area.
+    DecompositionInput in{PolygonSet::of(rect(0, 0, 1000, 1000)), {area("room", rect(0, 0, 1000, 1000 - 1e-5))},
+                          true};
+    const Decomposition d = decompose(in);
+    expect_invariants(in, d, 0.1);
+    EXPECT_TRUE(d.others().empty());
+    EXPECT_EQ(d.pieces.size(), 1u);
+    EXPECT_EQ(d.pieces[0].name, "p2") << "the sliver was p1: its number stays used";
+}
+
+TEST(Decomposition, ObstaclePiecesAreRemovedAndCutRegionsAroundThem) {
+    DecompositionInput in{PolygonSet::of(rect(0, 0, 100, 40)),
+                          {area("hall", rect(0, 0, 100, 40)), area("pillar", rect(45, 15, 10, 10), true)},
+                          true};
+    const Decomposition d = decompose(in);
+    expect_invariants(in, d);
+    EXPECT_TRUE(d.pieces_of[1].empty());
+    for (const MapPiece& p : d.pieces) EXPECT_EQ(p.areas, (std::vector<uint32_t>{0}));
+    EXPECT_GE(d.pieces.size(), 4u) << "the hall around the pillar is a ring";
+}
+
+TEST(LocativeAreas, BetweenTwoSquaresIsTheGapAndNearCoversTheRegionAndItsMargin) {
+    const Ring a = rect(0, 0, 10, 10);
+    const Ring b = rect(30, 0, 10, 10);
+    EXPECT_NEAR(between_area(a, b).area(), 200, 1e-9) << "the 20 x 10 gap";
+    const PolygonSet near = near_area(a, 5);
+    // The square grown by 5 with its corners cut by the tangent at distance 5: between the
+    // rounded buffer (100 + 4*50 + 25*pi) and the mitred one (400).
+    EXPECT_GT(near.area(), 100 + 200 + 25 * M_PI);
+    EXPECT_LT(near.area(), 400);
+    EXPECT_NEAR((near & PolygonSet::of(a)).area(), 100, 1e-9);
+    EXPECT_TRUE(is_convex(near.shapes().at(0).outer));
+}
+
+TEST(ConvexPartition, EveryPartIsConvexAndTheyTileTheShape) {
+    const Shape comb{{{0, 0}, {100, 0}, {100, 50}, {80, 50}, {80, 20}, {60, 20}, {60, 50}, {40, 50},
+                      {40, 20}, {20, 20}, {20, 50}, {0, 50}},
+                     {}};
+    const auto parts = convex_partition(comb);
+    double sum = 0;
+    for (const Ring& r : parts) {
+        EXPECT_TRUE(is_convex(r));
+        sum += std::abs(signed_area2(r)) / 2;
+    }
+    EXPECT_NEAR(sum, shape_area(comb), 1e-9);
+    EXPECT_GE(parts.size(), 4u) << "four teeth: every notch needs a cut";
+}
+
+TEST(PythonDictOrder, ReproducesTheOrderOfAMapLtlmopDecomposed) {
+    // LTLMoP's own lpdemo_decomposed.regions (2011, the ancestor of testing/bears) lists its
+    // pieces in this order. Its decomposition numbered p1..p14, then (iterating that dict)
+    // cut p2 into p15..p22, p3 into p23..p24, p1 into p25..p46, p6 into p47..p48, p5 into
+    // p49..p53 and p11 into p54..p56, inserting into a new dict as it went.
+    PythonDictOrder first;
+    for (int i = 1; i <= 14; ++i) first.insert("p" + std::to_string(i));
+    const std::vector<std::string> iterated = first.keys();
+    const std::map<std::string, std::pair<int, int>> cut{{"p2", {15, 22}}, {"p3", {23, 24}}, {"p1", {25, 46}},
+                                                        {"p6", {47, 48}}, {"p5", {49, 53}}, {"p11", {54, 56}}};
+    PythonDictOrder second;
+    for (const auto& k : iterated) {
+        const auto it = cut.find(k);
+        if (it == cut.end()) {
+            second.insert(k);
+            continue;
+        }
+        for (int i = it->second.first; i <= it->second.second; ++i) second.insert("p" + std::to_string(i));
+    }
+    std::string order;
+    for (const auto& k : second.keys()) order += k + " ";
+    EXPECT_EQ(order,
+              "p49 p51 p48 p55 p25 p24 p27 p26 p21 p20 p23 p22 p47 p46 p45 p44 p29 p28 p41 p40 p18 p43 p56 p42 p52 "
+              "p53 p19 p10 p38 p39 p14 p15 p16 p17 p32 p33 p30 p31 p36 p37 p34 p35 p7 p4 p50 p8 p9 p12 p54 p13 ");
+}
+
+TEST(PythonDictOrder, DeletedKeysLeaveTheirSlotsAndAreNotListed) {
+    PythonDictOrder d;
+    for (const char* k : {"p1", "p2", "p3"}) d.insert(k);
+    d.erase("p2");
+    d.erase("nothing");
+    EXPECT_EQ(d.keys().size(), 2u);
+    d.insert("p2");
+    EXPECT_EQ(d.keys().size(), 3u);
+    EXPECT_EQ(python2_str_hash(""), 0u);
+}
+
+}  // namespace
+}  // namespace gr1x::ltlmop
