@@ -26,6 +26,8 @@ struct Row {
     std::string parser;
 };
 
+void PrintTo(const Row& r, std::ostream* os) { *os << r.file; }
+
 std::string corpus() { return test::shared_path("corpora/ltlmop-examples"); }
 
 std::vector<Row> rows() {

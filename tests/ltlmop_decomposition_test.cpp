@@ -203,11 +203,12 @@ TEST(Decomposition, ANonConvexRegionIsCutIntoConvexPieces) {
 }
 
 TEST(Decomposition, SliversAreDroppedAsLtlmopDropsThem) {
-    // The room leaves a strip of 1000 x 1e-5 free: below 1e-7 of the largest piece's area.
-    DecompositionInput in{PolygonSet::of(rect(0, 0, 1000, 1000)), {area("room", rect(0, 0, 1000, 1000 - 1e-5))},
-                          true};
+    // The room leaves a corner of 100 x 0.1 free (area 5): below 1e-7 of the largest piece's
+    // area (1e8), so LTLMoP drops it.
+    const Ring room{{100, 0}, {10000, 0}, {10000, 10000}, {0, 10000}, {0, 0.1}};
+    DecompositionInput in{PolygonSet::of(rect(0, 0, 10000, 10000)), {area("room", room)}, true};
     const Decomposition d = decompose(in);
-    expect_invariants(in, d, 0.1);
+    expect_invariants(in, d, 5.1);
     EXPECT_TRUE(d.others().empty());
     EXPECT_EQ(d.pieces.size(), 1u);
     EXPECT_EQ(d.pieces[0].name, "p2") << "the sliver was p1: its number stays used";

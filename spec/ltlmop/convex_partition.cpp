@@ -318,44 +318,53 @@ private:
     int stuck_ = 0;  // turns without a polygon found
 };
 
-// The fallback: cuts along the line of an edge at a reflex vertex (or of a hole's edge)
-// with two half-planes, until every part is convex; parts with less than `noise` area are
-// rounding and go; after `budget` cuts the parts stay as they are.
-void cut_convex(const Shape& s, double noise, size_t& budget, std::vector<Ring>& out) {
-    if (shape_area(s) < noise) return;
-    if ((s.holes.empty() && is_convex(s.outer)) || budget == 0) {
-        out.push_back(s.outer);
-        return;
+// Merges parts two at a time while the union of a pair is one convex polygon.
+std::vector<Ring> merge_convex(std::vector<PolygonSet> parts) {
+    const auto touch = [](const PolygonSet& a, const PolygonSet& b) {
+        const Eigen::AlignedBox2d x = a.bounds();
+        const Eigen::AlignedBox2d y = b.bounds();
+        const V2 pad(1e-9 * (1 + x.sizes().norm()), 1e-9 * (1 + x.sizes().norm()));
+        return Eigen::AlignedBox2d(x.min() - pad, x.max() + pad).intersects(y);
+    };
+    for (bool merged = true; merged;) {
+        merged = false;
+        for (size_t i = 0; i < parts.size(); ++i)
+            for (size_t j = i + 1; j < parts.size(); ++j) {
+                if (!touch(parts[i], parts[j])) continue;
+                const PolygonSet u = parts[i] | parts[j];
+                if (u.shapes().size() != 1 || !u.shapes()[0].holes.empty()) continue;
+                if (u.convex_hull().area() > u.area() * (1 + 1e-9) + 1e-9) continue;
+                parts[i] = u;
+                parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(j));
+                --j;
+                merged = true;
+            }
     }
-    --budget;
-    V2 at;
-    V2 dir;
-    const Ring& o = s.outer;
-    const int ori = orientation(o);
-    bool found = false;
-    for (size_t b = 0; b < o.size() && !found; ++b) {
-        const V2& a = o[(b + o.size() - 1) % o.size()];
-        if (!convex_turn(a, o[b], o[(b + 1) % o.size()], ori)) {
-            at = o[b];
-            dir = (o[b] - a).normalized();
-            found = true;
-        }
-    }
-    if (!found) {
-        at = s.holes[0][0];
-        dir = (s.holes[0][1] - s.holes[0][0]).normalized();
-    }
-    const Eigen::AlignedBox2d box = PolygonSet::of(s).bounds();
-    const double far = 4 * (box.sizes().norm() + (at - box.center()).norm() + 1);
-    const V2 normal(-dir.y(), dir.x());
-    const V2 p = at - far * dir;
-    const V2 q = at + far * dir;
+    std::vector<Ring> out;
+    for (const PolygonSet& p : parts) out.push_back(p.shapes()[0].outer);
+    return out;
+}
+
+// The fallback: horizontal slabs through every vertex cut the shape into trapezoids (convex,
+// as no vertex lies inside a slab), which are then merged pairwise while their union stays
+// convex. Always terminates and keeps the holes out.
+std::vector<Ring> slabs(const Shape& s) {
+    std::vector<double> ys;
+    for (const V2& p : s.outer) ys.push_back(p.y());
+    for (const Ring& h : s.holes)
+        for (const V2& p : h) ys.push_back(p.y());
+    std::sort(ys.begin(), ys.end());
+    ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
     const PolygonSet whole = PolygonSet::of(s);
-    for (const double side : {1.0, -1.0}) {
-        const PolygonSet half = PolygonSet::of(Ring{p, q, q + side * far * normal, p + side * far * normal});
-        const PolygonSet side_part = whole & half;
-        for (const Shape& part : side_part.shapes()) cut_convex(part, noise, budget, out);
+    const Eigen::AlignedBox2d box = whole.bounds();
+    const double x0 = box.min().x() - 1;
+    const double x1 = box.max().x() + 1;
+    std::vector<PolygonSet> parts;
+    for (size_t k = 0; k + 1 < ys.size(); ++k) {
+        const PolygonSet slab = whole & PolygonSet::of(Ring{{x0, ys[k]}, {x1, ys[k]}, {x1, ys[k + 1]}, {x0, ys[k + 1]}});
+        for (const Shape& part : slab.shapes()) parts.push_back(PolygonSet::of(part.outer));
     }
+    return merge_convex(std::move(parts));
 }
 
 bool tiles(const Shape& s, const std::vector<Ring>& parts) {
@@ -390,12 +399,7 @@ std::vector<Ring> convex_partition(const Shape& shape) {
         }
         if (tiles(shape, kept)) return kept;
     }
-    parts.clear();
-    size_t vertices = shape.outer.size();
-    for (const Ring& h : shape.holes) vertices += h.size();
-    size_t budget = 4 * vertices + 8;
-    cut_convex(shape, 1e-9 * shape_area(shape), budget, parts);
-    return parts;
+    return slabs(shape);
 }
 
 }  // namespace gr1x::ltlmop

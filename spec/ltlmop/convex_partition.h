@@ -11,9 +11,9 @@
 namespace gr1x::ltlmop {
 
 // The convex polygons (outer rings, no holes) that tile `shape`. A convex shape without
-// holes comes back whole. Where MP5 cannot finish (degenerate input), the rest is cut
-// along the lines of its reflex edges instead, so the answer always tiles the shape with
-// convex polygons.
+// holes comes back whole. Where MP5 gets stuck or its parts do not tile the shape (holes
+// that no grown polygon covers whole), the shape is cut into horizontal trapezoids instead,
+// merged while convex, so the answer always tiles the shape with convex polygons.
 [[nodiscard]] std::vector<Ring> convex_partition(const Shape& shape);
 
 // True when every turn of `ring` goes the same way (collinear vertices allowed).
