@@ -22,6 +22,62 @@ std::string domain_text(const Variable& v) {
     return "?";
 }
 
+std::string joined(const std::vector<std::string>& xs) {
+    std::string out;
+    for (const auto& x : xs) out += (out.empty() ? "" : ", ") + x;
+    return out;
+}
+
+std::vector<std::string> labels_of(const Workspace& ws, const std::vector<uint32_t>& pieces, bool ltlmop) {
+    std::vector<std::string> out;
+    for (const uint32_t p : pieces) out.push_back(ltlmop ? ws.pieces[p].ltlmop_name : ws.pieces[p].label);
+    return out;
+}
+
+std::vector<uint32_t> free_space(const Workspace& ws) {
+    std::vector<uint32_t> out;
+    for (uint32_t p = 0; p < ws.pieces.size(); ++p)
+        if (ws.pieces[p].regions.empty()) out.push_back(p);
+    return out;
+}
+
+std::string_view kind_name(RegionKind k) {
+    return k == RegionKind::Room ? "region" : k == RegionKind::Locative ? "locative" : "obstacle";
+}
+
+// The map: each region as the pieces the location ranges over (and as LTLMoP names them).
+nlohmann::json workspace_json(const Workspace& ws) {
+    nlohmann::json regions = nlohmann::json::array();
+    for (const Region& r : ws.regions)
+        regions.push_back({{"name", r.name},
+                           {"kind", kind_name(r.kind)},
+                           {"pieces", labels_of(ws, r.pieces, false)},
+                           {"ltlmop_pieces", labels_of(ws, r.pieces, true)}});
+    nlohmann::json pieces = nlohmann::json::array();
+    for (uint32_t p = 0; p < ws.pieces.size(); ++p)
+        pieces.push_back({{"label", ws.pieces[p].label},
+                          {"where", ws.describe(p)},
+                          {"ltlmop_name", ws.pieces[p].ltlmop_name},
+                          {"ltlmop_index", ws.pieces[p].ltlmop_index},
+                          {"neighbours", labels_of(ws, ws.neighbours(p), false)}});
+    return {{"decomposed", ws.decomposed}, {"regions", regions}, {"pieces", pieces}};
+}
+
+void print_workspace(const Workspace& ws) {
+    std::cout << "\nmap (" << ws.pieces.size() << " pieces"
+              << (ws.decomposed ? ", decomposed as LTLMoP does" : ", one per region") << "):\n";
+    const auto line = [&ws](const std::string& name, const std::vector<uint32_t>& pieces) {
+        std::cout << "  " << name << " = " << (pieces.empty() ? "(nothing)" : joined(labels_of(ws, pieces, false)));
+        if (ws.decomposed) std::cout << "    # RegionMapping: " << joined(labels_of(ws, pieces, true));
+        std::cout << "\n";
+    };
+    for (const Region& r : ws.regions)
+        if (r.kind != RegionKind::Obstacle) line(r.name, r.pieces);
+    if (ws.decomposed) line("free space", free_space(ws));
+    for (const Region& r : ws.regions)
+        if (r.kind == RegionKind::Obstacle) std::cout << "  " << r.name << ": obstacle\n";
+}
+
 nlohmann::json spec_json(const Gr1Spec& spec) {
     nlohmann::json vars = nlohmann::json::array();
     for (const auto& v : spec.variables)
@@ -44,12 +100,14 @@ nlohmann::json spec_json(const Gr1Spec& spec) {
         }
         parts[std::string(part_name(p))] = list;
     }
-    return {{"source", spec.source},
-            {"format", input_format_name(spec.format)},
-            {"init", init_semantics_name(spec.init)},
-            {"variables", vars},
-            {"parts", parts},
-            {"warnings", spec.warnings}};
+    nlohmann::json out{{"source", spec.source},
+                       {"format", input_format_name(spec.format)},
+                       {"init", init_semantics_name(spec.init)},
+                       {"variables", vars},
+                       {"parts", parts},
+                       {"warnings", spec.warnings}};
+    if (spec.workspace) out["workspace"] = workspace_json(*spec.workspace);
+    return out;
 }
 
 // "[user, line 4:1, #1]": the origin, where the conjunct was written (the file only when it is
@@ -71,6 +129,7 @@ void print_text(const Gr1Spec& spec) {
               << ", initial semantics: " << init_semantics_name(spec.init) << "\n\nvariables:\n";
     for (const auto& v : spec.variables)
         std::cout << "  " << (v.player == Player::Env ? "env " : "sys ") << v.name << " : " << domain_text(v) << "\n";
+    if (spec.workspace) print_workspace(*spec.workspace);
     for (const Part p : kAllParts) {
         std::cout << "\n" << part_name(p) << " (" << spec.part(p).size() << "):\n";
         for (const auto& c : spec.part(p)) {

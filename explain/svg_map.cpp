@@ -262,7 +262,8 @@ MapDrawing workspace_map(const Workspace& ws, const Trap& trap) {
         const Eigen::Vector2d c = frame(centroid(p.outline.polygon));
         centres[p.label] = c;
         const bool trapped = trap_pieces.count(p.label) > 0;
-        svg << piece_svg(ws, k, frame, classes(ws.decomposed ? "region piece" : "region", trapped, p.label == first), c);
+        const std::string cls = classes("region", trapped, p.label == first) + (ws.decomposed ? " piece" : "");
+        svg << piece_svg(ws, k, frame, cls, c);
     }
     svg << region_outlines(ws, frame);
     if (trap.kind == "livelock")

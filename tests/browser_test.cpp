@@ -91,11 +91,11 @@ Expected expected_for(const std::string& spec_path) {
     for (const auto& c : preventing_cycles(cs, *e.goal).components)
         if (std::binary_search(c.nodes.begin(), c.nodes.end(), e.trap_nodes.front())) walk = c.walk;
     auto region = [&](uint32_t q) {
-        return spec.workspace->regions.at(static_cast<size_t>(cs.nodes[q].state[spec.workspace->location_var])).name;
+        return spec.workspace->pieces.at(static_cast<size_t>(cs.nodes[q].state[spec.workspace->location_var])).label;
     };
     x.steps = walk.size();
     if (walk.size() >= 2) x.first_region = region(walk[0]), x.second_region = region(walk[1]);
-    x.regions = spec.workspace->regions.size();
+    x.regions = spec.workspace->pieces.size();
     std::set<uint32_t> lines;
     for (const uint32_t k : e.core.safety) {
         const Provenance& p = spec.part(Part::SysTrans)[k].provenance;

@@ -33,7 +33,7 @@ Solved solve_example(const std::string& relative) {
 std::set<std::string> regions_of(const Solved& s, const PreventingComponent& c) {
     std::set<std::string> out;
     const Workspace& ws = *s.spec.workspace;
-    for (const uint32_t q : c.nodes) out.insert(ws.regions[s.cs.nodes[q].state[ws.location_var]].name);
+    for (const uint32_t q : c.nodes) out.insert(ws.pieces[s.cs.nodes[q].state[ws.location_var]].label);
     return out;
 }
 

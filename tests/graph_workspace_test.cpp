@@ -16,7 +16,11 @@ using Names = std::vector<std::string>;
 
 Workspace make_workspace(const Names& names, std::vector<std::pair<uint32_t, uint32_t>> adjacent) {
     Workspace ws;
-    for (const auto& n : names) ws.regions.push_back(Region{n, {}, {}, {128, 128, 128}});
+    for (uint32_t i = 0; i < names.size(); ++i) {
+        ws.regions.push_back(Region{names[i], RegionKind::Room, {}, {128, 128, 128}, {i}});
+        ws.pieces.push_back(Piece{"", {i}, {}, names[i], i});
+    }
+    label_pieces(ws);
     ws.adjacent = std::move(adjacent);
     return ws;
 }

@@ -93,7 +93,7 @@ std::set<uint32_t> user_lines(const Gr1Spec& spec, Part part, const std::vector<
 }
 
 std::string region_name(const Gr1Spec& spec, const Valuation& state) {
-    return spec.workspace->regions.at(static_cast<size_t>(state.at(spec.workspace->location_var))).name;
+    return spec.workspace->pieces.at(static_cast<size_t>(state.at(spec.workspace->location_var))).label;
 }
 
 // The closed walk of the trap component, computed here from the graph API.
@@ -262,7 +262,7 @@ TEST(HtmlReport, ControllerReportDrawsEveryNodeGroupedByGoal) {
     std::set<uint32_t> goals;
     for (const auto& n : r.strategy->nodes) goals.insert(n.goal);
     EXPECT_EQ(all_matches(html, std::regex("<g class=\"group-box\"")).size(), goals.size());
-    EXPECT_EQ(all_matches(html, std::regex("<polygon class=\"region")).size(), spec.workspace->regions.size());
+    EXPECT_EQ(all_matches(html, std::regex("<polygon class=\"region")).size(), spec.workspace->pieces.size());
 }
 
 TEST(HtmlReport, LargeGraphsCollapseToTheGroupedView) {

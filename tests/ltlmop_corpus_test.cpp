@@ -90,8 +90,8 @@ TEST_P(LtlmopCorpus, GetsItsVerdict) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, LtlmopCorpus, ::testing::ValuesIn(rows().empty() ? std::vector<Row>{Row{}} : rows()),
-                         [](const auto& info) {
-                             std::string name = info.param.file.empty() ? "missing" : info.param.file;
+                         [](const auto& param_info) {
+                             std::string name = param_info.param.file.empty() ? "missing" : param_info.param.file;
                              for (char& c : name)
                                  if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                              return name;

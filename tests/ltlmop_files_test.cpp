@@ -2,6 +2,7 @@
 // .spec settings, and the .regions file (JSON and legacy), with adjacency and topology.
 #include <gtest/gtest.h>
 
+#include "spec/ltlmop/map_workspace.h"
 #include "spec/ltlmop/region_list.h"
 #include "spec/ltlmop/regions_file.h"
 #include "spec/ltlmop/section_file.h"
@@ -214,10 +215,7 @@ TEST(LtlmopRegionsFile, JsonRegionsObstaclesAndTransitions) {
 TEST(LtlmopRegionsFile, RobotRegionsAndAdjacencyFromTransitions) {
     const std::string path = test::source_path("tests/data/ltlmop/house.regions");
     const RegionsFile f = parse_regions_file(test::read_text(path), path);
-    SpecFile spec;
-    spec.options.decompose = false;
-    std::vector<std::string> warnings;
-    const RobotRegions robot = robot_regions(f, spec, warnings);
+    const RobotRegions robot = robot_regions(f);
     EXPECT_EQ(robot.names, (V{"porch", "hall", "kitchen", "garden"}));
     // boundary-porch and hall-pillar are dropped, hall-garden has no face.
     EXPECT_EQ(adjacency(f, robot), (std::vector<std::pair<uint32_t, uint32_t>>{{0, 1}, {0, 3}, {1, 2}, {2, 3}}));
@@ -230,12 +228,15 @@ TEST(LtlmopRegionsFile, LegacyRegionsAndAdjacencyFromIdenticalFaces) {
     EXPECT_EQ(f.regions[1].polygon[2], Eigen::Vector2d(20, 10));
     EXPECT_EQ(f.regions[0].color, (std::array<uint8_t, 3>{255, 0, 0}));
     EXPECT_FALSE(f.has_transitions);
-    SpecFile spec;
-    std::vector<std::string> warnings;
-    const RobotRegions robot = robot_regions(f, spec, warnings);
+    const RobotRegions robot = robot_regions(f);
     // a|b and b|c share an edge; c and d touch at the corner (30,10) only.
     EXPECT_EQ(adjacency(f, robot), (std::vector<std::pair<uint32_t, uint32_t>>{{0, 1}, {1, 2}}));
-    EXPECT_EQ(warnings.size(), 1u);  // decompose is on by default but there is no RegionMapping
+    // decompose is on by default, but the map has no boundary and the spec no RegionMapping
+    SpecFile spec;
+    std::vector<std::string> warnings;
+    const MapWorkspace mw = build_workspace(f, robot, spec, warnings);
+    EXPECT_FALSE(mw.workspace.decomposed);
+    EXPECT_EQ(warnings.size(), 1u);
 }
 
 TEST(LtlmopRegionsFile, HoleEdgesCountForAdjacency) {
@@ -245,10 +246,7 @@ TEST(LtlmopRegionsFile, HoleEdgesCountForAdjacency) {
  {"name": "shed", "type": "rect", "position": [10, 10], "size": [10, 10]}]
 )";
     const RegionsFile f = parse_regions_file(text, "m.regions");
-    SpecFile spec;
-    spec.options.decompose = false;
-    std::vector<std::string> warnings;
-    const RobotRegions robot = robot_regions(f, spec, warnings);
+    const RobotRegions robot = robot_regions(f);
     EXPECT_EQ(adjacency(f, robot), (std::vector<std::pair<uint32_t, uint32_t>>{{0, 1}}));
     EXPECT_EQ(f.regions[1].color, (std::array<uint8_t, 3>{128, 128, 128}));  // no colour given
 }
@@ -259,8 +257,9 @@ TEST(LtlmopRegionsFile, SharedFloorplanAdjacency) {
     const RegionsFile f = parse_regions_file(test::read_text(path), path);
     const std::string spec_path = test::shared_path("examples/ltlmop/firefighting/firefighting.spec");
     const SpecFile spec = parse_spec_file(test::read_text(spec_path), spec_path);
+    const RobotRegions robot = robot_regions(f);
     std::vector<std::string> warnings;
-    const RobotRegions robot = robot_regions(f, spec, warnings);
+    EXPECT_TRUE(build_workspace(f, robot, spec, warnings).workspace.decomposed);
     EXPECT_EQ(robot.names, (V{"kitchen", "porch", "deck", "bedroom", "dining", "living"}));
     std::vector<std::string> pairs;
     for (const auto& [a, b] : adjacency(f, robot)) pairs.push_back(robot.names[a] + "-" + robot.names[b]);

@@ -613,7 +613,8 @@ TEST(LtlmopProvenance, VariablesWorkspaceAndSettings) {
     EXPECT_EQ(s.variables[5].labels, (V{"porch", "hall", "kitchen", "garden"}));
     ASSERT_TRUE(s.workspace);
     EXPECT_EQ(s.workspace->location_var, 5u);
-    EXPECT_EQ(s.workspace->regions.size(), 4u);
+    EXPECT_EQ(s.workspace->pieces.size(), 4u);
+    EXPECT_EQ(s.workspace->regions.size(), 5u) << "the four regions and the pillar (an obstacle, drawn)";
     EXPECT_EQ(s.init, InitSemantics::All);
     EXPECT_EQ(s.format, InputFormat::Ltlmop);
     EXPECT_EQ(s.source, "mem/test.spec");

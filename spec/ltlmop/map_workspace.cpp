@@ -199,6 +199,11 @@ void compare_mapping(const SpecFile& spec, const Decomposition& d, const Decompo
         warn("RegionMapping gives '" + printable(name) + "' " + recorded + "; gr1x's decomposition of the map gives " +
              std::to_string(have));
     }
+    if (spec.region_mapping.empty()) return;
+    for (const MapArea& a : in.areas)
+        if (!a.obstacle && a.name.find('$') == std::string::npos && seen.count(a.name) == 0)
+            warnings.push_back(spec.region_mapping[0].pos.to_string() + ": warning: RegionMapping has no entry for '" +
+                               a.name + "'; gr1x decomposes the map itself");
 }
 
 MapWorkspace decomposed(const RegionsFile& map, const RobotRegions& robot, const SpecFile& spec,

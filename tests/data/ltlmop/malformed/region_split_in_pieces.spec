@@ -13,7 +13,7 @@ Customs: # List of custom propositions
 carrying
 
 RegionFile: # Relative path of region description file
-../house.regions
+../no_boundary.regions
 
 Sensors: # List of sensor propositions and their state (enabled = 1, disabled = 0)
 fire, 1
