@@ -11,5 +11,6 @@ foreach(src ${micro_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(bench_${name} ${src})
   target_link_libraries(bench_${name} PRIVATE gr1x_families gr1x_explain benchmark::benchmark gr1x_warnings)
-  target_compile_definitions(bench_${name} PRIVATE GR1X_SHARED_DIR="${GR1X_SHARED_DIR}")
+  target_compile_definitions(bench_${name} PRIVATE GR1X_SHARED_DIR="${GR1X_SHARED_DIR}"
+                                                   GR1X_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()

@@ -178,8 +178,8 @@ private:
         std::vector<std::string> labels;
         for (const uint32_t p : spec_.workspace->regions[static_cast<size_t>(r)].pieces)
             labels.push_back(spec_.workspace->pieces[p].label);
-        return "'" + name + "' is made of " + std::to_string(labels.size()) + " pieces of the map; say which: " +
-               join(labels, ", ");
+        return "'" + name + "' is made of " + std::to_string(labels.size()) +
+               " pieces of the map; say which: " + join(labels, ", ");
     }
 
     [[nodiscard]] std::string unknown(const std::string& name) const {

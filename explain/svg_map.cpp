@@ -171,11 +171,20 @@ namespace {
 
 constexpr std::array<uint8_t, 3> kFreeSpace{236, 236, 236};
 
-// The colour a piece is filled with: its first room's, or that of free space.
+// The colour a piece is filled with: its room's, the mean of its rooms' where they overlap,
+// or that of free space.
 std::array<uint8_t, 3> piece_colour(const Workspace& ws, const Piece& p) {
-    for (const uint32_t r : p.regions)
-        if (ws.regions[r].kind == RegionKind::Room) return ws.regions[r].color;
-    return kFreeSpace;
+    std::array<uint32_t, 3> sum{0, 0, 0};
+    uint32_t rooms = 0;
+    for (const uint32_t r : p.regions) {
+        if (ws.regions[r].kind != RegionKind::Room) continue;
+        for (size_t c = 0; c < 3; ++c) sum[c] += ws.regions[r].color[c];
+        ++rooms;
+    }
+    if (rooms == 0) return kFreeSpace;
+    std::array<uint8_t, 3> out{};
+    for (size_t c = 0; c < 3; ++c) out[c] = static_cast<uint8_t>((sum[c] + rooms / 2) / rooms);
+    return out;
 }
 
 Eigen::AlignedBox2d map_bounds(const Workspace& ws) {
@@ -200,7 +209,8 @@ std::string piece_svg(const Workspace& ws, uint32_t k, const ViewFrame& frame, c
         svg << "<polygon" << common << " points=\"" << points_text(p.outline.polygon, frame) << "\">";
     else
         svg << "<path" << common << " fill-rule=\"evenodd\" d=\"" << path_text(p.outline, frame) << "\">";
-    svg << "<title>" << escape(ws.describe(k)) << "</title>" << (p.outline.holes.empty() ? "</polygon>\n" : "</path>\n");
+    svg << "<title>" << escape(ws.describe(k)) << "</title>"
+        << (p.outline.holes.empty() ? "</polygon>\n" : "</path>\n");
     return svg.str();
 }
 
@@ -219,23 +229,43 @@ std::string region_outlines(const Workspace& ws, const ViewFrame& frame) {
     return svg.str();
 }
 
-// Where a region's name goes: the centroid of its first outline, or of its first piece.
-std::optional<Eigen::Vector2d> name_spot(const Workspace& ws, const Region& r) {
-    if (!r.outlines.empty() && r.outlines[0].polygon.size() >= 3) return centroid(r.outlines[0].polygon);
-    if (!r.pieces.empty()) return centroid(ws.pieces[r.pieces[0]].outline.polygon);
+double ring_area(const std::vector<Eigen::Vector2d>& ring) {
+    double a2 = 0;
+    for (size_t k = 0; k < ring.size(); ++k)
+        a2 += ring[k].x() * ring[(k + 1) % ring.size()].y() - ring[(k + 1) % ring.size()].x() * ring[k].y();
+    return std::abs(a2) / 2;
+}
+
+// Where a region's name goes: the centroid of its largest piece that lies in it alone (of
+// its largest piece when none does, of its outline without pieces).
+std::optional<Eigen::Vector2d> name_spot(const Workspace& ws, uint32_t r) {
+    const Region& region = ws.regions[r];
+    std::optional<uint32_t> best;
+    bool best_own = false;
+    for (const uint32_t p : region.pieces) {
+        const bool own = ws.pieces[p].regions == std::vector<uint32_t>{r};
+        const double a = ring_area(ws.pieces[p].outline.polygon);
+        if (!best || (own && !best_own) || (own == best_own && a > ring_area(ws.pieces[*best].outline.polygon))) {
+            best = p;
+            best_own = own;
+        }
+    }
+    if (best && ws.pieces[*best].outline.polygon.size() >= 3) return centroid(ws.pieces[*best].outline.polygon);
+    if (!region.outlines.empty() && region.outlines[0].polygon.size() >= 3) return centroid(region.outlines[0].polygon);
     return std::nullopt;
 }
 
 std::string region_names(const Workspace& ws, const ViewFrame& frame) {
     std::ostringstream names;
-    for (const Region& r : ws.regions) {
+    for (uint32_t k = 0; k < ws.regions.size(); ++k) {
+        const Region& r = ws.regions[k];
         if (r.kind == RegionKind::Obstacle) continue;
-        const auto spot = name_spot(ws, r);
+        const auto spot = name_spot(ws, k);
         if (!spot) continue;
         const Eigen::Vector2d c = frame(*spot);
-        names << "<text class=\"rname" << (r.kind == RegionKind::Locative ? " locative" : "") << "\" x=\""
-              << num(c.x()) << "\" y=\"" << num(c.y() + (r.kind == RegionKind::Locative ? 16 : 0)) << "\">"
-              << escape(r.name) << "</text>\n";
+        names << "<text class=\"rname" << (r.kind == RegionKind::Locative ? " locative" : "") << "\" x=\"" << num(c.x())
+              << "\" y=\"" << num(c.y() + (r.kind == RegionKind::Locative ? 16 : 0)) << "\">" << escape(r.name)
+              << "</text>\n";
     }
     return names.str();
 }

@@ -18,7 +18,7 @@
 namespace gr1x {
 
 enum class Part : uint8_t { EnvInit, SysInit, EnvTrans, SysTrans, EnvGoals, SysGoals };
-inline constexpr std::array<Part, 6> kAllParts{Part::EnvInit, Part::SysInit, Part::EnvTrans,
+inline constexpr std::array<Part, 6> kAllParts{Part::EnvInit,  Part::SysInit,  Part::EnvTrans,
                                                Part::SysTrans, Part::EnvGoals, Part::SysGoals};
 // "env_init", "sys_init", "env_trans", "sys_trans", "env_goals", "sys_goals".
 std::string_view part_name(Part p);
@@ -37,10 +37,10 @@ std::string_view origin_name(Origin o);  // "user", "topology", "generated"
 struct Provenance {
     Part part = Part::SysTrans;
     Origin origin = Origin::User;
-    SourcePos pos;          // file, line (LTLMoP: line inside the Spec block), column
-    std::string sentence;   // the text the user wrote (the whole sentence or formula line)
-    uint32_t index = 0;     // index of this conjunct among those its sentence produced
-    std::string region;     // Topology: the region the conjunct is about
+    SourcePos pos;         // file, line (LTLMoP: line inside the Spec block), column
+    std::string sentence;  // the text the user wrote (the whole sentence or formula line)
+    uint32_t index = 0;    // index of this conjunct among those its sentence produced
+    std::string region;    // Topology: the region the conjunct is about
 };
 
 struct Conjunct {
@@ -62,10 +62,10 @@ struct Gr1Spec {
     std::array<std::vector<Conjunct>, 6> parts;
     InitSemantics init = InitSemantics::All;
     InputFormat format = InputFormat::StructuredSlugs;
-    std::string source;                    // the main input file
-    std::optional<Workspace> workspace;    // LTLMoP input: the map
-    std::vector<std::string> warnings;     // non-fatal remarks made while reading, each a whole
-                                           // line "file:line:column: warning: ..."
+    std::string source;                  // the main input file
+    std::optional<Workspace> workspace;  // LTLMoP input: the map
+    std::vector<std::string> warnings;   // non-fatal remarks made while reading, each a whole
+                                         // line "file:line:column: warning: ..."
 
     [[nodiscard]] std::vector<Conjunct>& part(Part p) { return parts[static_cast<size_t>(p)]; }
     [[nodiscard]] const std::vector<Conjunct>& part(Part p) const { return parts[static_cast<size_t>(p)]; }

@@ -8,13 +8,12 @@
 // values are the pieces; everything shown to the user names them by their regions.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace gr1x {
 
@@ -31,11 +30,11 @@ enum class RegionKind : uint8_t {
 };
 
 struct Region {
-    std::string name;               // as sentences name it
+    std::string name;  // as sentences name it
     RegionKind kind = RegionKind::Room;
     std::vector<Outline> outlines;  // its shape; empty for a map without geometry
     std::array<uint8_t, 3> color{128, 128, 128};
-    std::vector<uint32_t> pieces;   // indices into Workspace::pieces, ascending (none for obstacles)
+    std::vector<uint32_t> pieces;  // indices into Workspace::pieces, ascending (none for obstacles)
 };
 
 struct Piece {

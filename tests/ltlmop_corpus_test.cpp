@@ -59,7 +59,9 @@ std::map<std::string, std::string> divergences() {
     return out;
 }
 
-int exit_code_of(const std::string& verdict) { return verdict == "realizable" ? 10 : verdict == "unrealizable" ? 20 : 2; }
+int exit_code_of(const std::string& verdict) {
+    return verdict == "realizable" ? 10 : verdict == "unrealizable" ? 20 : 2;
+}
 
 // Limits per spec: the corpus specs are small (at most a few hundred thousand states).
 const char* kLimits = "--max-states 3000000 --max-memory 1G";

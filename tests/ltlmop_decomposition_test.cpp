@@ -86,9 +86,8 @@ bool adjacent(const Decomposition& d, uint32_t a, uint32_t b) {
 TEST(Decomposition, OverlappingRegionsSplitIntoThreePiecesNumberedAsLtlmop) {
     // b is listed first, but LTLMoP sorts the names: a, b; subsets (a, b) in the order
     // 00 (free space: empty here), 01 (b only) = p1, 10 (a only) = p2, 11 (both) = p3.
-    DecompositionInput in{PolygonSet::of(rect(0, 0, 100, 40)),
-                          {area("b", rect(40, 0, 60, 40)), area("a", rect(0, 0, 60, 40))},
-                          true};
+    DecompositionInput in{
+        PolygonSet::of(rect(0, 0, 100, 40)), {area("b", rect(40, 0, 60, 40)), area("a", rect(0, 0, 60, 40))}, true};
     const Decomposition d = decompose(in);
     expect_invariants(in, d);
     ASSERT_EQ(d.pieces.size(), 3u);
@@ -239,8 +238,18 @@ TEST(LocativeAreas, BetweenTwoSquaresIsTheGapAndNearCoversTheRegionAndItsMargin)
 }
 
 TEST(ConvexPartition, EveryPartIsConvexAndTheyTileTheShape) {
-    const Shape comb{{{0, 0}, {100, 0}, {100, 50}, {80, 50}, {80, 20}, {60, 20}, {60, 50}, {40, 50},
-                      {40, 20}, {20, 20}, {20, 50}, {0, 50}},
+    const Shape comb{{{0, 0},
+                      {100, 0},
+                      {100, 50},
+                      {80, 50},
+                      {80, 20},
+                      {60, 20},
+                      {60, 50},
+                      {40, 50},
+                      {40, 20},
+                      {20, 20},
+                      {20, 50},
+                      {0, 50}},
                      {}};
     const auto parts = convex_partition(comb);
     double sum = 0;
@@ -261,7 +270,7 @@ TEST(PythonDictOrder, ReproducesTheOrderOfAMapLtlmopDecomposed) {
     for (int i = 1; i <= 14; ++i) first.insert("p" + std::to_string(i));
     const std::vector<std::string> iterated = first.keys();
     const std::map<std::string, std::pair<int, int>> cut{{"p2", {15, 22}}, {"p3", {23, 24}}, {"p1", {25, 46}},
-                                                        {"p6", {47, 48}}, {"p5", {49, 53}}, {"p11", {54, 56}}};
+                                                         {"p6", {47, 48}}, {"p5", {49, 53}}, {"p11", {54, 56}}};
     PythonDictOrder second;
     for (const auto& k : iterated) {
         const auto it = cut.find(k);

@@ -240,13 +240,15 @@ TEST(TopologyOnlyMaps, TheTransitionsAreTheTopology) {
 TEST(RegionMappingRemarks, AStaleMappingIsOnlyWarnedAbout) {
     // house.regions decomposes: the pillar (an obstacle) makes the hall a ring, the garden's
     // hole is free space. The spec's mapping is the identity: it is stale, not wrong.
-    const std::string spec_text = test::read_text(test::source_path("tests/data/ltlmop/malformed/mapping_lists_twice.spec"));
+    const std::string spec_text =
+        test::read_text(test::source_path("tests/data/ltlmop/malformed/mapping_lists_twice.spec"));
     std::string text = spec_text;
     text.replace(text.find("../no_boundary.regions"), 22, "house.regions");
-    const Gr1Spec spec = ltlmop::parse_ltlmop(text, "mem/stale.spec", [](const std::string& p) -> std::optional<std::string> {
-        if (p == "mem/house.regions") return test::read_text(test::source_path("tests/data/ltlmop/house.regions"));
-        return std::nullopt;
-    });
+    const Gr1Spec spec =
+        ltlmop::parse_ltlmop(text, "mem/stale.spec", [](const std::string& p) -> std::optional<std::string> {
+            if (p == "mem/house.regions") return test::read_text(test::source_path("tests/data/ltlmop/house.regions"));
+            return std::nullopt;
+        });
     std::string all;
     for (const auto& w : spec.warnings) all += w + "\n";
     EXPECT_NE(all.find("RegionMapping lists 'porch' twice"), std::string::npos) << all;

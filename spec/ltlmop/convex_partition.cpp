@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <set>
 #include <tuple>
-#include <cstdio>
-#include <cstdlib>
 
 namespace gr1x::ltlmop {
 
@@ -361,7 +361,8 @@ std::vector<Ring> slabs(const Shape& s) {
     const double x1 = box.max().x() + 1;
     std::vector<PolygonSet> parts;
     for (size_t k = 0; k + 1 < ys.size(); ++k) {
-        const PolygonSet slab = whole & PolygonSet::of(Ring{{x0, ys[k]}, {x1, ys[k]}, {x1, ys[k + 1]}, {x0, ys[k + 1]}});
+        const PolygonSet slab =
+            whole & PolygonSet::of(Ring{{x0, ys[k]}, {x1, ys[k]}, {x1, ys[k + 1]}, {x0, ys[k + 1]}});
         for (const Shape& part : slab.shapes()) parts.push_back(PolygonSet::of(part.outer));
     }
     return merge_convex(std::move(parts));

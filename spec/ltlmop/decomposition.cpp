@@ -28,7 +28,8 @@ void split_at_repeats(const Ring& ring, std::vector<Ring>& out) {
     for (size_t i = 0; i < ring.size(); ++i)
         for (size_t j = i + 1; j < ring.size(); ++j) {
             if (ring[i] != ring[j]) continue;
-            const Ring loop(ring.begin() + static_cast<std::ptrdiff_t>(i), ring.begin() + static_cast<std::ptrdiff_t>(j));
+            const Ring loop(ring.begin() + static_cast<std::ptrdiff_t>(i),
+                            ring.begin() + static_cast<std::ptrdiff_t>(j));
             Ring rest(ring.begin(), ring.begin() + static_cast<std::ptrdiff_t>(i));
             rest.insert(rest.end(), ring.begin() + static_cast<std::ptrdiff_t>(j), ring.end());
             split_at_repeats(loop, out);

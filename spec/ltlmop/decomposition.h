@@ -39,8 +39,8 @@ struct MapPiece {
 };
 
 struct Decomposition {
-    std::vector<MapPiece> pieces;                 // LTLMoP's order
-    std::vector<std::vector<uint32_t>> pieces_of;  // per input area: its pieces, ascending (obstacles: none)
+    std::vector<MapPiece> pieces;                         // LTLMoP's order
+    std::vector<std::vector<uint32_t>> pieces_of;         // per input area: its pieces, ascending (obstacles: none)
     std::vector<std::pair<uint32_t, uint32_t>> adjacent;  // first < second, sorted
 
     // The pieces that no area covers (LTLMoP's `others`).

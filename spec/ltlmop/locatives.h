@@ -16,9 +16,9 @@ namespace gr1x::ltlmop {
 struct Locative {
     enum class Kind : uint8_t { Near, Between };
     Kind kind = Kind::Near;
-    std::string a;              // the region it is near, or the first of the two
-    std::string b;              // Between: the second region
-    uint32_t distance = 50;     // Near: in map units (LTLMoP's pixels)
+    std::string a;           // the region it is near, or the first of the two
+    std::string b;           // Between: the second region
+    uint32_t distance = 50;  // Near: in map units (LTLMoP's pixels)
 
     // LTLMoP's name of the area (its RegionMapping key): "near$R$50", "between$A$and$B$".
     [[nodiscard]] std::string key() const;
@@ -37,7 +37,6 @@ struct Locative {
 // Replaces every locative phrase of a sentence by one word, the phrase of its area in
 // `vocab` ("within 40 of bear_colony"). Throws at a phrase whose area the vocabulary lacks
 // although it names a region (the map was not decomposed).
-[[nodiscard]] std::vector<Token> merge_locatives(std::vector<Token> toks, const Vocabulary& vocab,
-                                                 const Sentence& s);
+[[nodiscard]] std::vector<Token> merge_locatives(std::vector<Token> toks, const Vocabulary& vocab, const Sentence& s);
 
 }  // namespace gr1x::ltlmop

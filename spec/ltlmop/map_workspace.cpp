@@ -71,8 +71,7 @@ Workspace identity_workspace(const RegionsFile& map, const RobotRegions& robot) 
 
 // The input of the decomposition: every region but the boundary (obstacles included), then
 // the locative areas, each under LTLMoP's name.
-DecompositionInput decomposition_input(const RegionsFile& map, const std::vector<Locative>& locatives,
-                                       bool convexify) {
+DecompositionInput decomposition_input(const RegionsFile& map, const std::vector<Locative>& locatives, bool convexify) {
     DecompositionInput in;
     in.convexify = convexify;
     const RegionShape& b = map.regions[*boundary_of(map)];
@@ -147,8 +146,8 @@ Workspace workspace_of(const Decomposition& d, const std::vector<int32_t>& regio
     for (const uint32_t i : order) ws.pieces.push_back(std::move(pieces[i]));
     for (uint32_t k = 0; k < ws.pieces.size(); ++k)
         for (const uint32_t r : ws.pieces[k].regions) ws.regions[r].pieces.push_back(k);
-    for (const auto& [a, b] : d.adjacent) ws.adjacent.emplace_back(std::min(position[a], position[b]),
-                                                                   std::max(position[a], position[b]));
+    for (const auto& [a, b] : d.adjacent)
+        ws.adjacent.emplace_back(std::min(position[a], position[b]), std::max(position[a], position[b]));
     std::sort(ws.adjacent.begin(), ws.adjacent.end());
     add_obstacles(map, ws);
     label_pieces(ws);
@@ -160,7 +159,8 @@ void outline_locatives(Workspace& ws) {
     for (Region& r : ws.regions) {
         if (r.kind != RegionKind::Locative) continue;
         PolygonSet all;
-        for (const uint32_t p : r.pieces) all = all | PolygonSet::of(ws.pieces[p].outline.polygon, ws.pieces[p].outline.holes);
+        for (const uint32_t p : r.pieces)
+            all = all | PolygonSet::of(ws.pieces[p].outline.polygon, ws.pieces[p].outline.holes);
         for (const Shape& s : all.shapes()) r.outlines.push_back(outline_of(s));
     }
 }
@@ -193,9 +193,10 @@ void compare_mapping(const SpecFile& spec, const Decomposition& d, const Decompo
         }
         const size_t have = it->second.size();
         if (have == e.pieces.size()) continue;
-        const std::string recorded = e.pieces.empty() ? "no pieces" : std::to_string(e.pieces.size()) + " piece" +
-                                                                         (e.pieces.size() == 1 ? "" : "s") + " (" +
-                                                                         join(e.pieces) + ")";
+        const std::string recorded = e.pieces.empty()
+                                         ? "no pieces"
+                                         : std::to_string(e.pieces.size()) + " piece" +
+                                               (e.pieces.size() == 1 ? "" : "s") + " (" + join(e.pieces) + ")";
         warn("RegionMapping gives '" + printable(name) + "' " + recorded + "; gr1x's decomposition of the map gives " +
              std::to_string(have));
     }

@@ -18,8 +18,9 @@ std::string join(const std::vector<std::string>& items) {
 
 // Why a non-identity mapping cannot be followed.
 std::string cannot(const std::string& why) {
-    return why + ", so gr1x cannot redo LTLMoP's decomposition; give the map a 'boundary' region and polygons, "
-                 "or make its regions the pieces";
+    return why +
+           ", so gr1x cannot redo LTLMoP's decomposition; give the map a 'boundary' region and polygons, "
+           "or make its regions the pieces";
 }
 
 void check_entry(const MappingEntry& e, const RegionsFile& map, const RobotRegions& robot, const std::string& why) {
@@ -27,8 +28,7 @@ void check_entry(const MappingEntry& e, const RegionsFile& map, const RobotRegio
     if (iequals(name, "others")) {
         if (!e.pieces.empty())
             throw SourceError(e.pos,
-                              "RegionMapping gives 'others' (free space no region covers) the pieces " +
-                                  join(e.pieces),
+                              "RegionMapping gives 'others' (free space no region covers) the pieces " + join(e.pieces),
                               cannot(why));
         return;
     }

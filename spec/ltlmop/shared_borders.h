@@ -13,6 +13,6 @@ namespace gr1x::ltlmop {
 // longer than `tolerance`: an edge of one and an edge of the other lie on one line within
 // `tolerance` and overlap along it. Touching at a point is not sharing a border.
 [[nodiscard]] std::vector<std::pair<uint32_t, uint32_t>> shared_borders(const std::vector<Shape>& shapes,
-                                                                      double tolerance);
+                                                                        double tolerance);
 
 }  // namespace gr1x::ltlmop
