@@ -65,9 +65,10 @@ void expect_invariants(const DecompositionInput& in, const Decomposition& d, dou
         }
         EXPECT_NEAR(inside, (in.areas[a].area & free).area(), slack) << in.areas[a].name;
         for (size_t p = 0; p < d.pieces.size(); ++p)
-            if (std::find(d.pieces_of[a].begin(), d.pieces_of[a].end(), p) == d.pieces_of[a].end())
+            if (std::find(d.pieces_of[a].begin(), d.pieces_of[a].end(), p) == d.pieces_of[a].end()) {
                 EXPECT_LT(overlap(piece_set(d.pieces[p]), in.areas[a].area), 1e-6)
                     << d.pieces[p].name << " is not in " << in.areas[a].name;
+            }
     }
 }
 
@@ -124,7 +125,9 @@ TEST(Decomposition, ARegionInsideAnotherMakesARingOfAtLeastFourConvexPieces) {
     // Both pieces lists hold the inner square; the ring around it is outer's alone.
     EXPECT_GE(d.pieces_of[0].size(), 1u + 4u) << "a square ring needs at least four convex pieces";
     for (const uint32_t p : d.pieces_of[0])
-        if (p != d.pieces_of[1][0]) EXPECT_EQ(d.pieces[p].areas, (std::vector<uint32_t>{0}));
+        if (p != d.pieces_of[1][0]) {
+            EXPECT_EQ(d.pieces[p].areas, (std::vector<uint32_t>{0}));
+        }
     bool inner_touches_ring = false;
     for (const uint32_t p : d.pieces_of[0])
         inner_touches_ring = inner_touches_ring || (p != d.pieces_of[1][0] && adjacent(d, p, d.pieces_of[1][0]));
@@ -235,6 +238,18 @@ TEST(LocativeAreas, BetweenTwoSquaresIsTheGapAndNearCoversTheRegionAndItsMargin)
     EXPECT_LT(near.area(), 400);
     EXPECT_NEAR((near & PolygonSet::of(a)).area(), 100, 1e-9);
     EXPECT_TRUE(is_convex(near.shapes().at(0).outer));
+}
+
+TEST(PolygonSet, ADrawnOutlineMayRepeatVerticesAndDoubleBackButNotCrossItself) {
+    // A repeated vertex and a spike (out to (15, 5) and back) leave the 10 x 10 square.
+    const Ring spiky{{0, 0}, {10, 0}, {10, 0}, {10, 5}, {15, 5}, {10, 5}, {10, 10}, {0, 10}};
+    EXPECT_NEAR(PolygonSet::of_drawn(spiky).area(), 100, 1e-9);
+    const Ring bowtie{{0, 0}, {10, 10}, {10, 0}, {0, 10}};
+    EXPECT_THROW((void)PolygonSet::of_drawn(bowtie), std::invalid_argument);
+    EXPECT_THROW((void)PolygonSet::of_drawn(rect(0, 0, 100, 100),
+                                            {rect(10, 10, 20, 20), {{40, 40}, {50, 50}, {50, 40}, {40, 50}}}),
+                 std::invalid_argument);
+    EXPECT_NEAR(PolygonSet::of_drawn(rect(0, 0, 100, 100), {rect(10, 10, 20, 20)}).area(), 10000 - 400, 1e-9);
 }
 
 TEST(ConvexPartition, EveryPartIsConvexAndTheyTileTheShape) {

@@ -16,8 +16,6 @@ using V2 = Eigen::Vector2d;
 
 // Turns whose sine is below this count as straight.
 constexpr double kSine = 1e-9;
-// LTLMoP drops a vertex where the boundary doubles back (cosine within 1e-4 of 1).
-constexpr double kSpikeCosine = 1e-4;
 
 double cross(const V2& u, const V2& v) { return u.x() * v.y() - u.y() * v.x(); }
 
@@ -54,37 +52,12 @@ bool cross_properly(const V2& a, const V2& b, const V2& c, const V2& d) {
     return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
 }
 
-// Removes repeated vertices and vertices where the boundary doubles back on itself.
-void clean(Ring& ring) {
-    bool changed = true;
-    while (changed && ring.size() >= 3) {
-        changed = false;
-        for (size_t i = 0; i < ring.size() && !changed; ++i) {
-            const V2& a = ring[(i + ring.size() - 1) % ring.size()];
-            const V2& b = ring[i];
-            const V2& c = ring[(i + 1) % ring.size()];
-            if (b == c) {
-                ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
-                changed = true;
-                continue;
-            }
-            const V2 u = a - b;
-            const V2 v = c - b;
-            if (u.norm() > 0 && v.norm() > 0 && std::abs(u.dot(v) / (u.norm() * v.norm()) - 1) < kSpikeCosine) {
-                ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
-                changed = true;
-            }
-        }
-    }
-    if (ring.size() < 3) ring.clear();
-}
-
 // The state of one MP5 run over a shape.
 class Mp5 {
 public:
     explicit Mp5(const Shape& s) : p_(s.outer), holes_(s.holes) {
         if (orientation(p_) > 0) std::reverse(p_.begin(), p_.end());
-        clean(p_);
+        p_ = without_spikes(std::move(p_));
     }
 
     // Appends the convex polygons to `out`; false when the procedure gets stuck.
@@ -307,7 +280,7 @@ private:
         for (size_t i = 0; i < p_.size(); ++i)
             if (gone.count(i) == 0) rest.push_back(p_[i]);
         p_ = std::move(rest);
-        clean(p_);
+        p_ = without_spikes(std::move(p_));
     }
 
     Ring p_;
@@ -395,7 +368,7 @@ std::vector<Ring> convex_partition(const Shape& shape) {
     if (mp5.run(parts)) {
         std::vector<Ring> kept;
         for (Ring& r : parts) {
-            clean(r);
+            r = without_spikes(std::move(r));
             if (r.size() >= 3 && std::abs(signed_area2(r)) > 1e-12) kept.push_back(std::move(r));
         }
         if (tiles(shape, kept)) return kept;

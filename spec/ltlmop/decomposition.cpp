@@ -7,10 +7,14 @@
 #include "spec/ltlmop/convex_partition.h"
 #include "spec/ltlmop/python_dict_order.h"
 #include "spec/ltlmop/shared_borders.h"
+#include "spec/source_error.h"
 
 namespace gr1x::ltlmop {
 
 namespace {
+
+// More pieces than this is not a map a robot moves in (a resource limit, exit 3).
+constexpr uint32_t kMaxPieces = 100000;
 
 // LTLMoP drops a piece whose area is below this fraction of the largest piece's.
 constexpr double kSliver = 1e-7;
@@ -124,6 +128,8 @@ private:
             }
         }
         std::stable_sort(shapes.begin(), shapes.end(), before);
+        if (count + shapes.size() > kMaxPieces)
+            throw ResourceLimit("the decomposition of the map has more than " + std::to_string(kMaxPieces) + " pieces");
         for (Shape& s : shapes) out_.push_back(RawPiece{"p" + std::to_string(count++), pruned(s), areas});
     }
 

@@ -47,6 +47,7 @@ struct Decomposition {
     [[nodiscard]] std::vector<uint32_t> others() const;
 };
 
+// Throws ResourceLimit beyond 100000 pieces and GeometryError where Boost.Geometry fails.
 [[nodiscard]] Decomposition decompose(const DecompositionInput& input);
 
 }  // namespace gr1x::ltlmop

@@ -1,6 +1,7 @@
 #include "spec/ltlmop/map_workspace.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 
@@ -69,17 +70,38 @@ Workspace identity_workspace(const RegionsFile& map, const RobotRegions& robot) 
     return ws;
 }
 
+// Coordinates beyond this are not a drawn map (LTLMoP's are pixels) and would overflow the
+// geometry's arithmetic.
+constexpr double kMaxCoordinate = 1e9;
+
+// A region's polygon as an area; throws SourceError at the region when it cannot be one.
+PolygonSet drawn_area(const RegionShape& r) {
+    const auto check = [&r](const std::vector<Eigen::Vector2d>& ring) {
+        for (const auto& p : ring)
+            if (!(std::abs(p.x()) <= kMaxCoordinate && std::abs(p.y()) <= kMaxCoordinate))
+                throw SourceError(r.pos, "region '" + printable(r.name) + "' has a vertex beyond 1e9",
+                                  "gr1x decomposes maps whose coordinates lie within -1e9..1e9");
+    };
+    check(r.polygon);
+    for (const auto& h : r.holes) check(h);
+    try {
+        return PolygonSet::of_drawn(r.polygon, r.holes);
+    } catch (const std::invalid_argument& e) {
+        throw SourceError(r.pos, "region '" + printable(r.name) + "' cannot be decomposed: " + e.what(),
+                          "fix its polygon in LTLMoP's region editor, or set 'decompose: False'");
+    }
+}
+
 // The input of the decomposition: every region but the boundary (obstacles included), then
 // the locative areas, each under LTLMoP's name.
 DecompositionInput decomposition_input(const RegionsFile& map, const std::vector<Locative>& locatives, bool convexify) {
     DecompositionInput in;
     in.convexify = convexify;
-    const RegionShape& b = map.regions[*boundary_of(map)];
-    in.boundary = PolygonSet::of(b.polygon, b.holes);
+    in.boundary = drawn_area(map.regions[*boundary_of(map)]);
     for (uint32_t i = 0; i < map.regions.size(); ++i) {
         const RegionShape& r = map.regions[i];
         if (is_boundary(r.name)) continue;
-        in.areas.push_back(MapArea{r.name, PolygonSet::of(r.polygon, r.holes), map.is_obstacle(i)});
+        in.areas.push_back(MapArea{r.name, drawn_area(r), map.is_obstacle(i)});
     }
     for (const Locative& l : locatives) {
         const Ring& a = map.regions[*map.find(l.a)].polygon;
@@ -215,7 +237,14 @@ MapWorkspace decomposed(const RegionsFile& map, const RobotRegions& robot, const
     MapWorkspace out;
     out.locatives = find_locatives(spec.spec, names);
     const DecompositionInput in = decomposition_input(map, out.locatives, spec.options.convexify);
-    const Decomposition d = decompose(in);
+    Decomposition d;
+    try {
+        d = decompose(in);
+    } catch (const GeometryError& e) {
+        throw SourceError(SourcePos{map.path, map.regions_line, 0},
+                          std::string("the map could not be decomposed: ") + printable(e.what(), 200),
+                          "look for regions whose outlines nearly coincide, or set 'decompose: False'");
+    }
     out.workspace = workspace_of(d, region_of_area(map, robot, in, out.locatives.size()), map, robot, out.locatives);
     outline_locatives(out.workspace);
     if (spec.has_region_mapping) compare_mapping(spec, d, in, warnings);

@@ -1,6 +1,8 @@
 #include "spec/ltlmop/polygon_set.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <typeinfo>
 
 // Boost.Geometry's envelope code trips GCC's maybe-uninitialized analysis (a false alarm).
 #pragma GCC diagnostic push
@@ -60,6 +62,18 @@ std::vector<Shape> from_boost(const BMulti& m) {
     return out;
 }
 
+// Runs a Boost.Geometry computation, turning its exceptions into GeometryError.
+template <class F>
+void guarded(F f) {
+    try {
+        f();
+    } catch (const bg::exception& e) {
+        throw GeometryError(e.what());
+    } catch (const std::bad_cast& e) {  // boost::numeric::bad_numeric_cast: coordinates overflow
+        throw GeometryError(e.what());
+    }
+}
+
 // A ring without repeated consecutive vertices.
 Ring without_repeats(const Ring& ring) {
     Ring out;
@@ -70,6 +84,26 @@ Ring without_repeats(const Ring& ring) {
 }
 
 }  // namespace
+
+Ring without_spikes(Ring ring) {
+    constexpr double kSpikeCosine = 1e-4;
+    bool changed = true;
+    while (changed && ring.size() >= 3) {
+        changed = false;
+        for (size_t i = 0; i < ring.size() && !changed; ++i) {
+            const Eigen::Vector2d& a = ring[(i + ring.size() - 1) % ring.size()];
+            const Eigen::Vector2d& b = ring[i];
+            const Eigen::Vector2d& c = ring[(i + 1) % ring.size()];
+            const Eigen::Vector2d u = a - b;
+            const Eigen::Vector2d v = c - b;
+            changed = b == c ||
+                      (u.norm() > 0 && v.norm() > 0 && std::abs(u.dot(v) / (u.norm() * v.norm()) - 1) < kSpikeCosine);
+            if (changed) ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+        }
+    }
+    if (ring.size() < 3) ring.clear();
+    return ring;
+}
 
 double signed_area2(const Ring& ring) {
     double a = 0;
@@ -104,17 +138,39 @@ PolygonSet PolygonSet::of(const Ring& outer, const std::vector<Ring>& holes) {
         m.push_back(std::move(p));
     } else {
         BMulti empty;
-        bg::union_(BMulti{p}, empty, m);
+        guarded([&] { bg::union_(BMulti{p}, empty, m); });
     }
     out.shapes_ = from_boost(m);
     return out;
+}
+
+namespace {
+
+// True when an edge of the ring (spikes removed) crosses another.
+bool crosses_itself(const Ring& ring) {
+    const Ring r = without_spikes(ring);
+    if (r.size() < 3) return false;
+    BPolygon p;
+    p.outer() = to_boost(r);
+    bool crossing = false;
+    guarded([&] { crossing = bg::intersects(p.outer()); });
+    return crossing;
+}
+
+}  // namespace
+
+PolygonSet PolygonSet::of_drawn(const Ring& outer, const std::vector<Ring>& holes) {
+    if (crosses_itself(outer)) throw std::invalid_argument("its outline crosses itself");
+    for (const Ring& h : holes)
+        if (crosses_itself(h)) throw std::invalid_argument("the outline of one of its holes crosses itself");
+    return of(outer, holes);
 }
 
 PolygonSet PolygonSet::operator&(const PolygonSet& other) const {
     PolygonSet out;
     if (empty() || other.empty()) return out;
     BMulti m;
-    bg::intersection(to_boost(shapes_), to_boost(other.shapes_), m);
+    guarded([&] { bg::intersection(to_boost(shapes_), to_boost(other.shapes_), m); });
     out.shapes_ = from_boost(m);
     return out;
 }
@@ -123,7 +179,7 @@ PolygonSet PolygonSet::operator-(const PolygonSet& other) const {
     if (empty() || other.empty()) return *this;
     PolygonSet out;
     BMulti m;
-    bg::difference(to_boost(shapes_), to_boost(other.shapes_), m);
+    guarded([&] { bg::difference(to_boost(shapes_), to_boost(other.shapes_), m); });
     out.shapes_ = from_boost(m);
     return out;
 }
@@ -133,7 +189,7 @@ PolygonSet PolygonSet::operator|(const PolygonSet& other) const {
     if (other.empty()) return *this;
     PolygonSet out;
     BMulti m;
-    bg::union_(to_boost(shapes_), to_boost(other.shapes_), m);
+    guarded([&] { bg::union_(to_boost(shapes_), to_boost(other.shapes_), m); });
     out.shapes_ = from_boost(m);
     return out;
 }
@@ -142,7 +198,7 @@ PolygonSet PolygonSet::convex_hull() const {
     PolygonSet out;
     if (empty()) return out;
     BPolygon hull;
-    bg::convex_hull(to_boost(shapes_), hull);
+    guarded([&] { bg::convex_hull(to_boost(shapes_), hull); });
     out.shapes_ = from_boost(BMulti{hull});
     return out;
 }
@@ -153,7 +209,7 @@ PolygonSet PolygonSet::hull_of(const std::vector<Eigen::Vector2d>& points) {
     PolygonSet out;
     if (mp.size() < 3) return out;
     BPolygon hull;
-    bg::convex_hull(mp, hull);
+    guarded([&] { bg::convex_hull(mp, hull); });
     out.shapes_ = from_boost(BMulti{hull});
     return out;
 }

@@ -4,9 +4,16 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <stdexcept>
 #include <vector>
 
 namespace gr1x::ltlmop {
+
+// Boost.Geometry could not compute a set operation on degenerate input.
+class GeometryError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
 
 // The vertices of a closed polygon boundary, in order, the first not repeated at the end.
 using Ring = std::vector<Eigen::Vector2d>;
@@ -17,6 +24,7 @@ struct Shape {
     std::vector<Ring> holes;
 };
 
+// Every operation throws GeometryError where Boost.Geometry fails.
 class PolygonSet {
 public:
     PolygonSet() = default;
@@ -24,6 +32,9 @@ public:
     // than three distinct vertices encloses nothing).
     static PolygonSet of(const Ring& outer, const std::vector<Ring>& holes = {});
     static PolygonSet of(const Shape& s) { return of(s.outer, s.holes); }
+    // The same for an outline a user drew: throws std::invalid_argument when an edge of it
+    // crosses another (repeated vertices and spikes are fine: they are removed).
+    static PolygonSet of_drawn(const Ring& outer, const std::vector<Ring>& holes = {});
     // The convex hull of points (nothing when they all lie on one line).
     static PolygonSet hull_of(const std::vector<Eigen::Vector2d>& points);
 
@@ -44,6 +55,11 @@ public:
 private:
     std::vector<Shape> shapes_;
 };
+
+// The ring without repeated vertices and without the vertices where the boundary doubles
+// back on itself (its two edges within 1e-4 of the same direction, as LTLMoP's MP5 drops
+// them); empty when fewer than three vertices remain.
+[[nodiscard]] Ring without_spikes(Ring ring);
 
 // Twice the signed area of a ring (positive when counterclockwise with y up).
 [[nodiscard]] double signed_area2(const Ring& ring);

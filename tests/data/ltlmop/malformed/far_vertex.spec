@@ -1,0 +1,28 @@
+# gr1x malformed-input corpus: see tests/ltlmop_malformed_test.cpp
+======== SETTINGS ========
+
+Actions: # List of action propositions and their state (enabled = 1, disabled = 0)
+radio, 1
+pick_up, 1
+camera, 0
+
+CompileOptions:
+decompose: True
+
+Customs: # List of custom propositions
+carrying
+
+RegionFile: # Relative path of region description file
+far_vertex.regions
+
+Sensors: # List of sensor propositions and their state (enabled = 1, disabled = 0)
+fire, 1
+person, 1
+alarm, 0
+
+======== SPECIFICATION ========
+
+RegionMapping:
+
+Spec: # Specification in structured English
+Visit room
