@@ -220,6 +220,20 @@ TEST(LocativeRegions, WithinFromAndTheRealizableVariant) {
     EXPECT_NE(html.find(">between west and east</text>"), std::string::npos);
 }
 
+TEST(LegacyMaps, AreDecomposedLikeJsonMaps) {
+    const Gr1Spec spec = ltlmop::read_ltlmop(data("legacy_overlap.spec"));
+    ASSERT_TRUE(spec.workspace);
+    const Workspace& ws = *spec.workspace;
+    EXPECT_TRUE(ws.decomposed);
+    // a alone (0..10), a and b (10..20), b alone (20..30), the free space above (0..30 x 10..20).
+    EXPECT_EQ(labels(ws, region(ws, "a").pieces), (Names{"a", "a+b"}));
+    EXPECT_EQ(labels(ws, region(ws, "b").pieces), (Names{"a+b", "b"}));
+    ASSERT_EQ(ws.pieces.size(), 4u);
+    EXPECT_EQ(adjacency(ws),
+              pairs({{"a", "a+b"}, {"a+b", "b"}, {"a", "free_space"}, {"a+b", "free_space"}, {"b", "free_space"}}));
+    EXPECT_TRUE(realizable(spec));
+}
+
 TEST(TopologyOnlyMaps, TheTransitionsAreTheTopology) {
     const Gr1Spec spec = ltlmop::read_ltlmop(data("topology_only.spec"));
     const Workspace& ws = *spec.workspace;
