@@ -16,6 +16,7 @@ option(GR1X_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(GR1X_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GR1X_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GR1X_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; with ASan and UBSan)" OFF)
+option(GR1X_ASSERTIONS "Check the internal invariants (GR1X_ASSERT, spec/invariant.h); on with GR1X_SANITIZE or GR1X_FUZZ" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
@@ -35,6 +36,7 @@ if(GR1X_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
                       -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
+  set(GR1X_ASSERTIONS ON)
 endif()
 
 if(GR1X_FUZZ)
@@ -44,6 +46,10 @@ if(GR1X_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  set(GR1X_ASSERTIONS ON)
+endif()
+if(GR1X_ASSERTIONS)
+  add_compile_definitions(GR1X_ASSERTIONS)
 endif()
 
 # One library per module; a module links only the modules listed before it:
