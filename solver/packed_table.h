@@ -4,7 +4,8 @@
 #include <cstdint>
 #include <limits>
 #include <utility>
-#include <vector>
+
+#include "solver/pod_vector.h"
 
 namespace gr1x {
 
@@ -15,8 +16,20 @@ public:
     [[nodiscard]] uint32_t size() const { return size_; }
     [[nodiscard]] uint32_t words() const { return words_; }
     [[nodiscard]] const uint64_t* key(uint32_t id) const { return keys_.data() + size_t{id} * words_; }
-    [[nodiscard]] const std::vector<uint64_t>& keys() const { return keys_; }
-    [[nodiscard]] uint64_t bytes() const { return keys_.capacity() * 8 + slots_.capacity() * 4; }
+    [[nodiscard]] const PodVector<uint64_t>& keys() const { return keys_; }
+    [[nodiscard]] PodVector<uint64_t> take_keys() { return std::move(keys_); }
+    [[nodiscard]] uint64_t bytes() const { return keys_.bytes() + slots_.bytes(); }
+    // The bytes it may hold after `more` insertions (the table doubles when half full, and
+    // holds the old table while it rehashes).
+    [[nodiscard]] uint64_t bytes_after(uint64_t more) const {
+        uint64_t slots = slots_.size();
+        uint64_t peak = 0;
+        while ((uint64_t{size_} + more) * 2 >= slots) {
+            peak = std::max(peak, slots * 4 * 3);  // old and new slot arrays at once
+            slots *= 2;
+        }
+        return std::max(peak, slots * 4) + (uint64_t{size_} + more) * words_ * 8;
+    }
 
     // The id of `key`, inserting it if new; second is true when it was inserted.
     std::pair<uint32_t, bool> insert(const uint64_t* key) {
@@ -61,7 +74,7 @@ private:
         return true;
     }
     void grow() {
-        std::vector<uint32_t> bigger(slots_.size() * 2, kEmpty);
+        PodVector<uint32_t> bigger(slots_.size() * 2, kEmpty);
         const size_t mask = bigger.size() - 1;
         for (uint32_t id = 0; id < size_; ++id) {
             size_t i = hash(key(id)) & mask;
@@ -73,8 +86,8 @@ private:
 
     uint32_t words_;
     uint32_t size_ = 0;
-    std::vector<uint64_t> keys_;
-    std::vector<uint32_t> slots_;
+    PodVector<uint64_t> keys_;
+    PodVector<uint32_t> slots_;
 };
 
 }  // namespace gr1x

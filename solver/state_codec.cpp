@@ -3,17 +3,22 @@
 #include <algorithm>
 #include <bit>
 
+#include "spec/invariant.h"
+
 namespace gr1x {
 
-StateCodec::StateCodec(const std::vector<Variable>& vars) {
-    for (const auto& v : vars) {
-        const auto span = static_cast<uint64_t>(static_cast<int64_t>(v.hi) - v.lo);
-        const auto w = span == 0 ? 0U : static_cast<uint32_t>(std::bit_width(span));
+StateCodec::StateCodec(const std::vector<Variable>& vars, const std::vector<bool>& dropped) {
+    for (size_t i = 0; i < vars.size(); ++i) {
+        const Variable& v = vars[i];
+        const bool kept = i >= dropped.size() || !dropped[i];
+        const auto span = static_cast<uint64_t>(int64_t{v.hi} - v.lo);
+        const auto w = span == 0 || !kept ? 0U : static_cast<uint32_t>(std::bit_width(span));
         // Keep every variable inside one word.
         if (w > 0 && bits_ / 64 != (bits_ + w - 1) / 64) bits_ = (bits_ / 64 + 1) * 64;
         offset_.push_back(bits_);
         width_.push_back(w);
         lo_.push_back(v.lo);
+        hi_.push_back(kept ? v.hi : v.lo);
         bits_ += w;
     }
     words_ = std::max(1U, (bits_ + 63) / 64);
@@ -23,7 +28,8 @@ void StateCodec::pack(const int32_t* values, uint64_t* out) const {
     std::fill(out, out + words_, 0);
     for (size_t i = 0; i < offset_.size(); ++i) {
         if (width_[i] == 0) continue;
-        const auto u = static_cast<uint64_t>(static_cast<int64_t>(values[i]) - lo_[i]);
+        GR1X_ASSERT(values[i] >= lo_[i] && values[i] <= hi_[i]);
+        const auto u = static_cast<uint64_t>(int64_t{values[i]} - lo_[i]);
         out[offset_[i] / 64] |= u << (offset_[i] % 64);
     }
 }
@@ -37,6 +43,7 @@ void StateCodec::unpack(const uint64_t* in, int32_t* values) const {
         const uint64_t mask = width_[i] == 64 ? ~uint64_t{0} : (uint64_t{1} << width_[i]) - 1;
         const uint64_t u = (in[offset_[i] / 64] >> (offset_[i] % 64)) & mask;
         values[i] = static_cast<int32_t>(static_cast<int64_t>(u) + lo_[i]);
+        GR1X_ASSERT(values[i] <= hi_[i]);
     }
 }
 

@@ -1,0 +1,44 @@
+#include "solver/resource_budget.h"
+
+#include <cstdio>
+
+namespace gr1x {
+
+Deadline Deadline::after(double seconds) {
+    const auto span =
+        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+    return Deadline{std::chrono::steady_clock::now() + span, seconds};
+}
+
+std::string byte_size(uint64_t bytes) {
+    const char* units[] = {"bytes", "KiB", "MiB", "GiB", "TiB"};
+    double v = static_cast<double>(bytes);
+    size_t u = 0;
+    while (v >= 1024 && u + 1 < std::size(units)) {
+        v /= 1024;
+        ++u;
+    }
+    char text[32];
+    if (u == 0)
+        std::snprintf(text, sizeof text, "%llu bytes", static_cast<unsigned long long>(bytes));
+    else
+        std::snprintf(text, sizeof text, v < 10 ? "%.1f %s" : "%.0f %s", v, units[u]);
+    return text;
+}
+
+void ResourceBudget::memory_exceeded(uint64_t bytes, const std::string& where) const {
+    throw ResourceLimit("beyond --max-memory " + byte_size(limits_.max_memory_bytes) + " (" + byte_size(bytes) +
+                        " needed) " + where);
+}
+
+void ResourceBudget::timed_out(const std::string& where) const {
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%g", limits_.deadline ? limits_.deadline->seconds : 0.0);
+    throw ResourceLimit(std::string("--timeout ") + seconds + " s reached " + where);
+}
+
+void ResourceBudget::states_exceeded(const std::string& where) const {
+    throw ResourceLimit("beyond --max-states " + std::to_string(limits_.max_states) + " " + where);
+}
+
+}  // namespace gr1x
