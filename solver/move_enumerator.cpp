@@ -65,6 +65,7 @@ MoveEnumerator::MoveEnumerator(std::vector<uint32_t> assign, std::vector<Compile
         bits += width(domains[s]);
     }
     cacheable_ = bits <= 64;
+    if (bits <= kDirectBits) direct_.assign(size_t{1} << bits, 0);
 }
 
 bool MoveEnumerator::specialise(const int32_t* slots) {
@@ -108,7 +109,8 @@ bool MoveEnumerator::holds_at(uint32_t level, const int32_t* slots) const {
     return true;
 }
 
-uint32_t MoveEnumerator::search(uint32_t level, int32_t* slots, std::vector<int32_t>& out) const {
+uint32_t MoveEnumerator::search(uint32_t level, int32_t* slots, PodVector<int32_t>& out) {
+    step();
     if (level == 0) {
         for (const uint32_t c : at_level_[0])
             if (!conjuncts_[c].eval(slots)) return 0;
@@ -130,9 +132,10 @@ uint32_t MoveEnumerator::search(uint32_t level, int32_t* slots, std::vector<int3
         }
         return found;
     }
-    for (int32_t v = d.lo; v <= d.hi; ++v) {
-        if (narrowed_[level] && !only.contains(v)) continue;
-        slots[assign_[level]] = v;
+    // 64-bit: the domain may end at INT32_MAX.
+    for (int64_t v = d.lo; v <= d.hi; ++v) {
+        if (narrowed_[level] && !only.contains(static_cast<int32_t>(v))) continue;
+        slots[assign_[level]] = static_cast<int32_t>(v);
         found += search(level + 1, slots, out);
     }
     return found;
@@ -149,6 +152,19 @@ uint64_t MoveEnumerator::key(const int32_t* slots) const {
 
 MoveEnumerator::Solutions MoveEnumerator::solutions(int32_t* slots) {
     const auto width = static_cast<uint32_t>(assign_.size());
+    if (!direct_.empty()) {
+        const uint64_t k = key(slots);
+        GR1X_ASSERT(k < direct_.size());
+        uint32_t& at = direct_[k];
+        if (at == 0) {
+            const auto offset = static_cast<uint32_t>(pool_.size());
+            const uint32_t count = specialise(slots) ? search(0, slots, pool_) : 0;
+            entries_.push_back(CacheEntry{offset, count, static_cast<uint32_t>(entries_.size() + 1)});
+            at = static_cast<uint32_t>(entries_.size());
+        }
+        const CacheEntry& e = entries_[at - 1];
+        return {pool_.data() + e.offset, e.count, width, e.id};
+    }
     if (!cacheable_) {
         scratch_.clear();
         const uint32_t count = specialise(slots) ? search(0, slots, scratch_) : 0;

@@ -3,17 +3,21 @@
 // the slots in order; each conjunct is evaluated as soon as every slot it reads has a
 // value, so a violated conjunct prunes the whole subtree. Results are cached by the
 // values of the slots read but not assigned (the projection of the state that matters),
-// unless the first lookups show that projection rarely repeats. A slot that a conjunct
+// unless the first lookups show that projection rarely repeats (a projection of at most
+// 16 bits is looked up in a table, never switched off). A slot that a conjunct
 // constrains alone (`region = r -> region' = a | region' = b`) is tried only on the values
-// that conjunct allows, not over its whole domain.
+// that conjunct allows, not over its whole domain. MoveProduct (move_product.h) splits a
+// conjunction into the independent parts that each get one enumerator.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <unordered_map>
 #include <vector>
 
 #include "solver/compiled_formula.h"
+#include "solver/pod_vector.h"
 #include "solver/value_set.h"
 
 namespace gr1x {
@@ -43,10 +47,21 @@ public:
     // next call. The assigned slots of `slots` are overwritten (scratch).
     Solutions solutions(int32_t* slots);
     [[nodiscard]] const std::vector<uint32_t>& assign() const { return assign_; }
-    [[nodiscard]] uint64_t cache_bytes() const { return pool_.size() * sizeof(int32_t) + cache_.size() * 40; }
+    // The slots read but not assigned (the projection that keys the cache), sorted.
+    [[nodiscard]] const std::vector<uint32_t>& key_slots() const { return key_slots_; }
+    [[nodiscard]] uint64_t cache_bytes() const {
+        return pool_.bytes() + scratch_.bytes() + cache_.size() * 40 + direct_.capacity() * 4 +
+               entries_.capacity() * 12;
+    }
+    // Called about every 4096 search steps and solutions, so that a caller can stop a long
+    // search (it throws): limits are checked inside one enumeration, not only between them.
+    void set_poll(std::function<void()> poll) { poll_ = std::move(poll); }
 
 private:
-    uint32_t search(uint32_t level, int32_t* slots, std::vector<int32_t>& out) const;
+    uint32_t search(uint32_t level, int32_t* slots, PodVector<int32_t>& out);
+    void step() {
+        if ((++steps_ & 0xfff) == 0 && poll_) poll_();
+    }
     // Drops the conjuncts the input slots already make true; false when one is already false.
     bool specialise(const int32_t* slots);
     // Sets candidates_ from the active conjuncts that constrain one slot alone.
@@ -86,8 +101,14 @@ private:
         uint32_t id;
     };
     std::unordered_map<uint64_t, CacheEntry> cache_;
-    std::vector<int32_t> pool_;
-    std::vector<int32_t> scratch_;
+    // Projections of at most kDirectBits bits: entry index + 1 by key, 0 when absent.
+    static constexpr uint32_t kDirectBits = 16;
+    std::vector<uint32_t> direct_;
+    std::vector<CacheEntry> entries_;
+    PodVector<int32_t> pool_;
+    PodVector<int32_t> scratch_;
+    std::function<void()> poll_;
+    uint64_t steps_ = 0;
 };
 
 }  // namespace gr1x

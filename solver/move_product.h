@@ -1,0 +1,83 @@
+// The solutions of a conjunction over some slots (a player's next values), kept as the
+// product of the solutions of its independent parts: conjuncts that share an assigned
+// slot are one part, searched by one MoveEnumerator with its own cache (keyed by the few
+// slots that part reads); a slot that no conjunct reads ranges over its whole domain; the
+// conjuncts that read no assigned slot are a condition. The product is never listed:
+// for_each visits it, so that its size costs no memory.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "solver/move_enumerator.h"
+
+namespace gr1x {
+
+class MoveProduct {
+public:
+    MoveProduct() = default;
+    // `assign`: the slots to enumerate. `domains`: every slot's domain.
+    MoveProduct(const std::vector<uint32_t>& assign, const std::vector<CompiledFormula>& conjuncts,
+                const std::vector<SlotDomain>& domains);
+
+    // One factor of the product: the solutions of a part over its slots, or (free) a slot's
+    // whole domain.
+    struct Factor {
+        const uint32_t* slots = nullptr;  // the slots it assigns
+        uint32_t width = 0;
+        const int32_t* data = nullptr;  // count rows of width values; nullptr when free
+        uint32_t count = 0;
+        SlotDomain domain;  // free only
+    };
+
+    // Computes the factors for the current values of the other slots in `slots` (the
+    // assigned slots are scratch). False when there is no solution.
+    bool solve(int32_t* slots);
+    [[nodiscard]] const std::vector<Factor>& factors() const { return factors_; }
+    // The number of solutions of the last solve(), saturated at 2^64 - 1.
+    [[nodiscard]] uint64_t count() const;
+    // Sets the assigned slots of `slots` to each solution of the last solve() in turn and
+    // calls f() (which may throw to stop).
+    template <class F>
+    void for_each(int32_t* slots, F&& f) const {
+        if (!solved_) return;
+        if (factors_.empty()) {
+            f();
+            return;
+        }
+        visit(0, slots, f);
+    }
+    // The number of independent parts (constrained and free), the condition not counted.
+    [[nodiscard]] size_t parts() const { return parts_.size() - (has_condition_ ? 1 : 0) + free_.size(); }
+    [[nodiscard]] uint64_t cache_bytes() const;
+    void set_poll(const std::function<void()>& poll);
+
+private:
+    template <class F>
+    void visit(size_t k, int32_t* slots, F& f) const {
+        const Factor& fa = factors_[k];
+        const bool last = k + 1 == factors_.size();
+        if (fa.data == nullptr) {
+            for (int64_t v = fa.domain.lo; v <= fa.domain.hi; ++v) {
+                slots[fa.slots[0]] = static_cast<int32_t>(v);
+                last ? f() : visit(k + 1, slots, f);
+            }
+            return;
+        }
+        for (uint32_t r = 0; r < fa.count; ++r) {
+            const int32_t* row = fa.data + size_t{r} * fa.width;
+            for (uint32_t w = 0; w < fa.width; ++w) slots[fa.slots[w]] = row[w];
+            last ? f() : visit(k + 1, slots, f);
+        }
+    }
+
+    std::vector<MoveEnumerator> parts_;  // one per constrained part, then (last) the condition
+    bool has_condition_ = false;
+    std::vector<uint32_t> free_;  // slots no conjunct reads
+    std::vector<SlotDomain> free_domains_;
+    std::vector<Factor> factors_;
+    bool solved_ = false;
+};
+
+}  // namespace gr1x

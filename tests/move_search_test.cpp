@@ -1,0 +1,173 @@
+// The move search, tested directly against brute force: MoveEnumerator (one part, cached
+// by its projection) and MoveProduct (independent parts, free slots, the condition) give
+// exactly the assignments that satisfy every conjunct, for every value of the other
+// slots, on random specifications; cache ids name equal lists; domains that end at
+// INT32_MAX are enumerated without overflow.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+#include <vector>
+
+#include "solver/move_enumerator.h"
+#include "solver/move_product.h"
+#include "spec/slugs/structured_reader.h"
+#include "spec/source_error.h"
+#include "tests/support/random_spec.h"
+
+namespace gr1x {
+namespace {
+
+using Tuple = std::vector<int32_t>;
+
+std::vector<SlotDomain> slot_domains(const Gr1Spec& spec) {
+    std::vector<SlotDomain> d;
+    for (int copy = 0; copy < 2; ++copy)
+        for (const auto& v : spec.variables) d.push_back({v.lo, v.hi});
+    return d;
+}
+
+std::vector<CompiledFormula> compiled(const Gr1Spec& spec, Part p) {
+    std::vector<CompiledFormula> out;
+    for (const auto& c : spec.part(p)) out.emplace_back(c.formula, static_cast<uint32_t>(spec.variables.size()));
+    return out;
+}
+
+// Calls f() for every assignment of `slots` within their domains.
+template <class F>
+void for_all(const std::vector<uint32_t>& slots, const std::vector<SlotDomain>& d, std::vector<int32_t>& values,
+             size_t k, F&& f) {
+    if (k == slots.size()) {
+        f();
+        return;
+    }
+    for (int64_t v = d[slots[k]].lo; v <= d[slots[k]].hi; ++v) {
+        values[slots[k]] = static_cast<int32_t>(v);
+        for_all(slots, d, values, k + 1, f);
+    }
+}
+
+std::set<Tuple> brute_force(const std::vector<uint32_t>& assign, const std::vector<CompiledFormula>& conjuncts,
+                            const std::vector<SlotDomain>& d, std::vector<int32_t> values) {
+    std::set<Tuple> out;
+    for_all(assign, d, values, 0, [&] {
+        for (const auto& c : conjuncts)
+            if (!c.eval(values.data())) return;
+        Tuple t;
+        for (const uint32_t s : assign) t.push_back(values[s]);
+        out.insert(t);
+    });
+    return out;
+}
+
+std::set<Tuple> listed(const MoveEnumerator::Solutions& sol) {
+    std::set<Tuple> out;
+    for (uint32_t k = 0; k < sol.count; ++k) out.insert(Tuple(sol[k], sol[k] + sol.width));
+    EXPECT_EQ(out.size(), sol.count) << "a solution listed twice";
+    return out;
+}
+
+std::set<Tuple> visited(MoveProduct& p, const std::vector<uint32_t>& assign, std::vector<int32_t> values) {
+    std::set<Tuple> out;
+    if (!p.solve(values.data())) return out;
+    uint64_t visits = 0;
+    p.for_each(values.data(), [&] {
+        Tuple t;
+        for (const uint32_t s : assign) t.push_back(values[s]);
+        out.insert(t);
+        ++visits;
+    });
+    EXPECT_EQ(visits, out.size()) << "a solution visited twice";
+    EXPECT_EQ(p.count(), visits);
+    return out;
+}
+
+// The system's replies of random specs: every (state, input) of the domains.
+TEST(MoveSearch, RepliesEqualBruteForceOnRandomSpecs) {
+    uint64_t checked = 0;
+    for (uint64_t seed = 1; seed <= 300; ++seed) {
+        const Gr1Spec spec = test::random_spec(seed);
+        const auto n = static_cast<uint32_t>(spec.variables.size());
+        const auto d = slot_domains(spec);
+        std::vector<uint32_t> assign, known;
+        for (uint32_t v = 0; v < n; ++v) {
+            known.push_back(v);
+            (spec.variables[v].player == Player::Sys ? assign : known).push_back(n + v);
+        }
+        const auto conjuncts = compiled(spec, Part::SysTrans);
+        MoveEnumerator one(assign, conjuncts, d);
+        MoveProduct product(assign, conjuncts, d);
+        std::map<uint32_t, std::set<Tuple>> by_id;
+        std::vector<int32_t> values(2 * size_t{n}, 0);
+        for_all(known, d, values, 0, [&] {
+            const auto expected = brute_force(assign, conjuncts, d, values);
+            std::vector<int32_t> scratch = values;
+            const auto sol = one.solutions(scratch.data());
+            const auto got = listed(sol);
+            EXPECT_EQ(got, expected) << "seed " << seed;
+            EXPECT_EQ(visited(product, assign, values), expected) << "seed " << seed;
+            if (sol.id != 0) {  // a cached list: the same id always names the same list
+                const auto [it, first] = by_id.try_emplace(sol.id, got);
+                if (!first) {
+                    EXPECT_EQ(it->second, got) << "seed " << seed << ": cache id " << sol.id;
+                }
+            }
+            ++checked;
+        });
+    }
+    EXPECT_GT(checked, 10000U);
+}
+
+// Parts: conjuncts over disjoint slots are searched apart, unread slots are free.
+TEST(MoveSearch, AProductSplitsIndependentPartsAndFreeSlots) {
+    const Gr1Spec spec = slugs::parse_structuredslugs(
+        "[INPUT]\ne\n[OUTPUT]\na\nb\nc:0...3\nd:0...2\nf\n"
+        "[SYS_TRANS]\na' | b'\nc' > d' | e'\nf' -> e\n!e | e'\n",
+        "parts.structuredslugs");
+    const auto d = slot_domains(spec);
+    const uint32_t n = 6;
+    const std::vector<uint32_t> assign{n + 1, n + 2, n + 3, n + 4, n + 5};
+    MoveProduct p(assign, compiled(spec, Part::SysTrans), d);
+    EXPECT_EQ(p.parts(), 3U);  // {a, b}, {c, d}, {f}; the condition !e | e' is not a part
+    for (int e = 0; e <= 1; ++e)
+        for (int e2 = 0; e2 <= 1; ++e2) {
+            std::vector<int32_t> values(2 * n, 0);
+            values[0] = e;
+            values[n] = e2;
+            const auto expected = brute_force(assign, compiled(spec, Part::SysTrans), d, values);
+            EXPECT_EQ(visited(p, assign, values), expected) << e << e2;
+            EXPECT_EQ(expected.empty(), e == 1 && e2 == 0);
+        }
+}
+
+TEST(MoveSearch, DomainsThatEndAtInt32MaxAreEnumeratedWithoutOverflow) {
+    const Gr1Spec spec = slugs::parse_structuredslugs(
+        "[INPUT]\ne\n[OUTPUT]\nx:2147483646...2147483647\ny:2147483646...2147483647\n"
+        "[SYS_TRANS]\nx' + y' > 0\n",
+        "wide.structuredslugs");
+    const auto d = slot_domains(spec);
+    const std::vector<uint32_t> assign{4, 5};
+    std::vector<int32_t> values(6, 0);
+    values[1] = values[2] = 2147483646;
+    MoveEnumerator one(assign, compiled(spec, Part::SysTrans), d);
+    EXPECT_EQ(one.solutions(values.data()).count, 4U);
+    MoveProduct free_slots(assign, {}, d);
+    EXPECT_EQ(visited(free_slots, assign, values).size(), 4U);
+}
+
+// A search stops when its poll throws: a long enumeration can be interrupted inside.
+TEST(MoveSearch, APollThatThrowsStopsTheSearch) {
+    const Gr1Spec spec = slugs::parse_structuredslugs(
+        "[INPUT]\ne\n[OUTPUT]\nx:0...1000000\ny:0...10\n[SYS_TRANS]\nx' + y' >= 0\n", "big.structuredslugs");
+    MoveEnumerator one({3, 4}, compiled(spec, Part::SysTrans), slot_domains(spec));
+    uint32_t polls = 0;
+    one.set_poll([&] {
+        if (++polls == 3) throw ResourceLimit("stop");
+    });
+    std::vector<int32_t> values(6, 0);
+    EXPECT_THROW(one.solutions(values.data()), ResourceLimit);
+    EXPECT_EQ(polls, 3U);
+}
+
+}  // namespace
+}  // namespace gr1x
