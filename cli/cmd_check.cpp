@@ -35,6 +35,7 @@ nlohmann::json result_json(const Gr1Spec& spec, const SolveResult& r, const RunS
                    {"winning_both", r.counts.winning_both},
                    {"exact", r.counts.exact}};
     j["stats"] = {{"states", r.stats.states},
+                  {"dropped_variables", r.stats.dropped_variables},
                   {"env_moves", r.stats.env_moves},
                   {"edges", r.stats.edges},
                   {"arena_bytes", r.stats.arena_bytes},

@@ -151,10 +151,7 @@ Command add_play(CLI::App& app) {
                     "robot: the game ends (livelock) when one situation comes back this many times (at least 2)")
         ->capture_default_str();
     cmd->add_flag("--quiet,-q", o->common.quiet, "no progress line and no introduction");
-    cmd->add_option("--max-states", o->common.max_states, "stop with exit code 3 beyond this many states")
-        ->capture_default_str();
-    cmd->add_option("--max-memory", o->common.max_memory, "stop with exit code 3 beyond this arena size (K, M, G)")
-        ->capture_default_str();
+    add_limit_options(*cmd, o->common);
     return {cmd, [o] { return run(*o); }};
 }
 

@@ -5,34 +5,108 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
+#include <string_view>
+#include <thread>
 
 #include "spec/load.h"
 
 namespace gr1x::cli {
 
 namespace {
-uint64_t parse_bytes(const std::string& text) {
-    size_t used = 0;
+
+// A whole number of decimal digits that fits in 64 bits, or nullopt.
+std::optional<uint64_t> whole_number(std::string_view text) {
+    if (text.empty() || text.size() > 20) return std::nullopt;
     uint64_t value = 0;
-    try {
-        value = std::stoull(text, &used);
-    } catch (const std::exception&) {
-        throw CLI::ValidationError("--max-memory", "expected a size such as 512M or 8G, got '" + text + "'");
+    for (const char c : text) {
+        if (c < '0' || c > '9') return std::nullopt;
+        const auto digit = static_cast<uint64_t>(c - '0');
+        if (value > (UINT64_MAX - digit) / 10) return std::nullopt;
+        value = value * 10 + digit;
     }
-    const std::string unit = text.substr(used);
-    if (unit.empty() || unit == "B") return value;
-    if (unit == "K") return value << 10;
-    if (unit == "M") return value << 20;
-    if (unit == "G") return value << 30;
-    throw CLI::ValidationError("--max-memory", "unknown unit '" + unit + "' (use K, M or G)");
+    return value;
 }
+
+std::string check_whole_number(const std::string& text) {
+    return whole_number(text) ? std::string() : "expected a whole number (0 to 2^64 - 1), got '" + text + "'";
+}
+
+std::string check_bytes(const std::string& text) {
+    try {
+        (void)parse_bytes(text);
+    } catch (const CLI::ValidationError& e) {
+        return e.what();
+    }
+    return {};
+}
+
+std::string check_seconds(const std::string& text) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    const bool ok = !text.empty() && end == text.c_str() + text.size() && std::isfinite(v) && v > 0 && v < 1e9;
+    return ok ? std::string() : "expected a number of seconds above 0, got '" + text + "'";
+}
+
+// Ends the process once `o.timeout` has passed by a margin: the phases that check the
+// deadline (arena, fixpoints, strategies) stop by themselves before that.
+void arm_watchdog(const CommonOptions& o) {
+    const double grace = std::max(1.0, o.timeout * 0.05);
+    const auto at = o.start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double>(o.timeout + grace));
+    const double seconds = o.timeout;
+    std::thread([at, seconds] {
+        std::this_thread::sleep_until(at);
+        std::fprintf(stderr,
+                     "\ngr1x: resource limit: --timeout %g s reached (in a phase that does not stop by "
+                     "itself: the SAT cores or the output)\n",
+                     seconds);
+        std::fflush(stderr);
+        std::_Exit(kResourceLimit);
+    }).detach();
+}
+
 }  // namespace
+
+uint64_t parse_bytes(const std::string& text) {
+    size_t digits = 0;
+    while (digits < text.size() && text[digits] >= '0' && text[digits] <= '9') ++digits;
+    const auto value = whole_number(std::string_view(text).substr(0, digits));
+    if (!value) throw CLI::ValidationError("--max-memory", "expected a size such as 512M or 8G, got '" + text + "'");
+    const std::string unit = text.substr(digits);
+    int shift = -1;
+    if (unit.empty() || unit == "B") shift = 0;
+    if (unit == "K") shift = 10;
+    if (unit == "M") shift = 20;
+    if (unit == "G") shift = 30;
+    if (unit == "T") shift = 40;
+    if (shift < 0)
+        throw CLI::ValidationError("--max-memory", "unknown unit '" + unit + "' in '" + text + "' (use K, M, G or T)");
+    if (*value > (UINT64_MAX >> shift))
+        throw CLI::ValidationError("--max-memory", "'" + text + "' is beyond 2^64 - 1 bytes");
+    return *value << shift;
+}
+
+void add_limit_options(CLI::App& cmd, CommonOptions& o) {
+    cmd.add_option("--max-states", o.max_states, "stop with exit code 3 beyond this many states")
+        ->check(CLI::Validator(check_whole_number, "COUNT"))
+        ->capture_default_str();
+    cmd.add_option("--max-memory", o.max_memory,
+                   "stop with exit code 3 beyond this much memory for the arena, the fixpoints and the strategy "
+                   "(K, M, G, T)")
+        ->check(CLI::Validator(check_bytes, "SIZE"))
+        ->capture_default_str();
+    cmd.add_option("--timeout", o.timeout, "stop with exit code 3 after this many seconds (default: none)")
+        ->check(CLI::Validator(check_seconds, "SECONDS"));
+}
 
 void add_common_options(CLI::App& cmd, CommonOptions& o, bool solving) {
     cmd.add_option("FILE", o.file, "specification: LTLMoP .spec, .structuredslugs or .slugsin")
@@ -45,10 +119,7 @@ void add_common_options(CLI::App& cmd, CommonOptions& o, bool solving) {
         ->check(CLI::IsMember({"all", "env-all-sys-exists"}));
     if (!solving) return;
     cmd.add_flag("--quiet,-q", o.quiet, "no progress lines on stderr");
-    cmd.add_option("--max-states", o.max_states, "stop with exit code 3 beyond this many states")
-        ->capture_default_str();
-    cmd.add_option("--max-memory", o.max_memory, "stop with exit code 3 beyond this arena size (K, M, G)")
-        ->capture_default_str();
+    add_limit_options(cmd, o);
 }
 
 InitSemantics init_of(const Gr1Spec& spec, const CommonOptions& o) {
@@ -68,6 +139,12 @@ SolveOptions solve_options(const CommonOptions& o) {
     SolveOptions s;
     s.max_states = o.max_states;
     s.max_memory_bytes = parse_bytes(o.max_memory);
+    if (o.timeout > 0) {
+        const auto span =
+            std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(o.timeout));
+        s.deadline = Deadline{o.start + span, o.timeout};
+        arm_watchdog(o);
+    }
     if (o.quiet || isatty(STDERR_FILENO) == 0) return s;
     const auto start = std::chrono::steady_clock::now();
     // An empty phase asks to erase the line, if one was shown.
@@ -153,7 +230,10 @@ void print_stats(std::ostream& out, const RunStats& s) {
     stats_line(out, "parse", s.parse_seconds, "");
     stats_line(out, "arena build", v.arena_seconds,
                with_commas(v.states) + " states, " + with_commas(v.env_moves) + " env moves, " + with_commas(v.edges) +
-                   " edges, " + with_commas(v.arena_bytes) + " bytes");
+                   " edges, " + with_commas(v.arena_bytes) + " bytes" +
+                   (v.dropped_variables > 0 ? " (" + std::to_string(v.dropped_variables) +
+                                                  " variables read only primed left out of the state)"
+                                            : ""));
     stats_line(out, "fixpoint", v.fixpoint_seconds,
                std::to_string(v.fixpoint_iterations) + " iterations, " + with_commas(v.attractor_passes) +
                    " attractor passes");

@@ -32,16 +32,25 @@ struct CommonOptions {
     bool quiet = false;
     uint64_t max_states = 20'000'000;
     std::string max_memory = "16G";
+    double timeout = 0;  // seconds from `start`; 0: none
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
     bool stats = false;  // --stats: the phases' times and sizes and the peak memory, on stderr
 };
 
-// Adds FILE, --init, --json, --quiet, --max-states and --max-memory to `cmd`.
+// Adds FILE, --init, --json, and for a solving command --quiet and the limits, to `cmd`.
 void add_common_options(CLI::App& cmd, CommonOptions& o, bool solving = true);
+// Adds --max-states, --max-memory and --timeout to `cmd`, each validated (exit 1).
+void add_limit_options(CLI::App& cmd, CommonOptions& o);
+// The bytes of a --max-memory value: a whole number with an optional unit K, M, G or T
+// (powers of 1024). Throws CLI::ValidationError on anything else, or beyond 2^64 - 1.
+uint64_t parse_bytes(const std::string& text);
 // Loads and validates the spec, applying --init; prints its warnings on stderr (every
 // subcommand loads once, so they are printed once).
 Gr1Spec load(const CommonOptions& o);
 // SolveOptions from the common options, with a progress line on stderr (on a terminal,
-// unless --quiet) once the work has taken more than a second.
+// unless --quiet) once the work has taken more than a second. With --timeout, also arms a
+// watchdog that ends the process (exit 3) if a phase that does not check the deadline
+// runs well past it.
 SolveOptions solve_options(const CommonOptions& o);
 // Erases the progress line, if solve_options() set one up.
 void clear_progress(const SolveOptions& s);

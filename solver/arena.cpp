@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <bit>
 #include <chrono>
+#include <initializer_list>
 #include <limits>
 #include <string>
-#include <unordered_map>
 
-#include "solver/move_enumerator.h"
-#include "solver/packed_table.h"
+#include "solver/move_product.h"
+#include "solver/state_table.h"
+#include "spec/invariant.h"
 
 namespace gr1x {
 
@@ -39,19 +40,42 @@ bool initial_condition_holds(const Arena& a, const Bitset& w, InitSemantics init
 }
 
 uint64_t Arena::bytes() const {
-    uint64_t b = packed.capacity() * 8 + inputs.capacity() * 4;
+    uint64_t b = packed.bytes() + inputs.bytes();
     for (const auto* v : {&move_begin, &move_state, &move_input, &edge_begin, &edge_target, &edge_move, &rev_begin,
                           &rev_edge, &init_group_begin, &init_group_states})
-        b += v->capacity() * 4;
+        b += v->bytes();
     for (const auto& g : env_goals) b += g.bytes();
     for (const auto& g : sys_goals) b += g.bytes();
-    return b;
+    return b + initial.bytes() + env_init.bytes() + sys_init.bytes();
+}
+
+std::vector<uint32_t> unread_variables(const Gr1Spec& spec) {
+    std::vector<bool> read(spec.variables.size(), false);
+    for (const Part p : {Part::EnvTrans, Part::SysTrans, Part::EnvGoals, Part::SysGoals})
+        for (const auto& c : spec.part(p))
+            for (const VarRef r : c.formula.support())
+                if (!r.next) read[r.var] = true;
+    std::vector<uint32_t> out;
+    for (uint32_t v = 0; v < read.size(); ++v)
+        if (!read[v] && spec.variables[v].lo != spec.variables[v].hi) out.push_back(v);
+    return out;
 }
 
 namespace {
 
+// Which references of each variable some formula of `parts` reads: [v] current, [n + v] next.
+std::vector<bool> references(const Gr1Spec& spec, std::initializer_list<Part> parts) {
+    const size_t n = spec.variables.size();
+    std::vector<bool> read(2 * n, false);
+    for (const Part p : parts)
+        for (const auto& c : spec.part(p))
+            for (const VarRef r : c.formula.support()) read[r.var + (r.next ? n : 0)] = true;
+    return read;
+}
+
 // Splits `a & b` into a and b, `a -> b & c` into a -> b and a -> c, and `!(a | b)` into
-// !a and !b, so that each piece prunes the move search as soon as its own slots are set.
+// !a and !b, so that each piece prunes the move search as soon as its own slots are set
+// (and pieces over different slots become independent parts of a MoveProduct).
 void split_conjuncts(const Formula& f, std::vector<Formula>& out) {
     const auto kids = f.children();
     if (f.kind() == Kind::And) {
@@ -87,144 +111,159 @@ std::vector<uint32_t> shifted(const std::vector<uint32_t>& vars, uint32_t by) {
     return out;
 }
 
+std::vector<bool> as_mask(const std::vector<uint32_t>& vars, size_t n) {
+    std::vector<bool> mask(n, false);
+    for (const uint32_t v : vars) mask[v] = true;
+    return mask;
+}
+
+std::vector<Variable> variables_of(const Gr1Spec& spec, const std::vector<uint32_t>& vars) {
+    std::vector<Variable> out;
+    for (const uint32_t v : vars) out.push_back(spec.variables[v]);
+    return out;
+}
+
+// The state table uses an array when it takes at most an eighth of --max-memory (and at
+// most 2^27 entries, 512 MiB).
+uint64_t dense_entries(const ResourceLimits& limits) {
+    return std::min<uint64_t>(uint64_t{1} << 27, limits.max_memory_bytes / 8 / sizeof(uint32_t));
+}
+
 // Breadth-first construction; one object so that the scratch arrays live once.
 class ArenaBuilder {
 public:
-    ArenaBuilder(const Gr1Spec& spec, const ArenaLimits& limits)
-        : spec_(spec),
-          limits_(limits),
+    ArenaBuilder(const Gr1Spec& spec, const ArenaOptions& options, ResourceBudget& budget)
+        : options_(options),
+          budget_(budget),
           n_(static_cast<uint32_t>(spec.variables.size())),
           domains_(slot_domains(spec)),
-          states_(1),
-          input_table_(1),
-          env_moves_({}, {}, domains_),
-          sys_moves_({}, {}, domains_) {
+          states_(StateCodec(), 0),
+          inputs_(StateCodec(), 0) {
         a_.num_vars = n_;
-        a_.codec = StateCodec(spec.variables);
+        if (options.drop_unread_variables) a_.dropped_vars = unread_variables(spec);
+        a_.codec = StateCodec(spec.variables, as_mask(a_.dropped_vars, n_));
         for (uint32_t v = 0; v < n_; ++v)
             (spec.variables[v].player == Player::Env ? a_.env_vars : a_.sys_vars).push_back(v);
-        states_ = PackedTable(a_.codec.words());
-        input_codec_ = StateCodec(env_variables());
-        input_table_ = PackedTable(input_codec_.words());
-        env_moves_ = MoveEnumerator(shifted(a_.env_vars, n_), compile(spec, Part::EnvTrans), domains_);
-        sys_moves_ = MoveEnumerator(shifted(a_.sys_vars, n_), compile(spec, Part::SysTrans), domains_);
+        states_ = StateTable(a_.codec, dense_entries(budget.limits()));
+        inputs_ = StateTable(StateCodec(variables_of(spec, a_.env_vars)), dense_entries(budget.limits()));
+        for (const uint32_t v : states_.numbered())
+            (spec.variables[v].player == Player::Env ? env_numbered_ : sys_numbered_).push_back(v);
+        collapse_unread(spec);
+        env_moves_ = MoveProduct(shifted(a_.env_vars, n_), compile(spec, Part::EnvTrans), move_domains_);
+        sys_moves_ = MoveProduct(shifted(a_.sys_vars, n_), compile(spec, Part::SysTrans), move_domains_);
         env_init_ = compile(spec, Part::EnvInit);
         sys_init_ = compile(spec, Part::SysInit);
         for (const auto& c : spec.part(Part::EnvGoals)) env_goal_f_.emplace_back(c.formula, n_);
         for (const auto& c : spec.part(Part::SysGoals)) sys_goal_f_.emplace_back(c.formula, n_);
         collect_edge_goals(env_goal_f_, a_.env_goals);
         collect_edge_goals(sys_goal_f_, a_.sys_goals);
-        memo_.on = edge_goals_.empty();
         slots_.assign(2 * size_t{n_}, 0);
-        key_.assign(a_.codec.words(), 0);
-        input_key_.assign(input_codec_.words(), 0);
-        start_ = std::chrono::steady_clock::now();
+        input_scratch_.assign(a_.env_vars.size(), 0);
+        const auto poll = [this] { check_limits(); };
+        env_moves_.set_poll(poll);
+        sys_moves_.set_poll(poll);
     }
 
     Arena build() {
         add_initial_states();
         for (uint32_t s = 0; s < states_.size(); ++s) expand(s);
         finish();
+        budget_.hold(a_.bytes());
         return std::move(a_);
     }
 
 private:
-    std::vector<Variable> env_variables() const {
-        std::vector<Variable> vs;
-        for (const uint32_t v : a_.env_vars) vs.push_back(spec_.variables[v]);
-        return vs;
-    }
-
-    uint32_t intern_state(const int32_t* values) {
-        a_.codec.pack(values, key_.data());
-        const auto [id, inserted] = states_.insert(key_.data());
-        if (inserted && states_.size() > limits_.max_states)
-            throw ResourceLimit("the arena exceeds --max-states " + std::to_string(limits_.max_states) + " after " +
-                                std::to_string(explored_) + " states were expanded (" +
-                                std::to_string(a_.edge_target.size()) + " edges)");
-        return id;
-    }
-
-    void add_initial_states() {
-        MoveEnumerator env_init(a_.env_vars, env_init_, domains_);
-        MoveEnumerator sys_init(a_.sys_vars, sys_init_, domains_);
-        std::vector<int32_t> values(2 * size_t{n_}, 0);
-        const auto xs = env_init.solutions(values.data());
-        a_.init_group_begin.push_back(0);
-        for (uint32_t x = 0; x < xs.count; ++x) {
-            for (size_t k = 0; k < a_.env_vars.size(); ++k) values[a_.env_vars[k]] = xs[x][k];
-            const auto ys = sys_init.solutions(values.data());
-            for (uint32_t y = 0; y < ys.count; ++y) {
-                for (size_t k = 0; k < a_.sys_vars.size(); ++k) values[a_.sys_vars[k]] = ys[y][k];
-                a_.init_group_states.push_back(intern_state(values.data()));
-            }
-            a_.init_group_begin.push_back(static_cast<uint32_t>(a_.init_group_states.size()));
+    // A dropped variable that nothing else reads either is enumerated on its lowest value
+    // only: its values give equivalent moves (no constraint, goal or successor tells them
+    // apart), or equivalent initial states when no initial condition reads it.
+    void collapse_unread(const Gr1Spec& spec) {
+        move_domains_ = init_domains_ = domains_;
+        const auto moves = references(spec, {Part::EnvTrans, Part::SysTrans, Part::EnvGoals, Part::SysGoals});
+        const auto init = references(spec, {Part::EnvInit, Part::SysInit});
+        for (const uint32_t v : a_.dropped_vars) {
+            if (!moves[n_ + v]) move_domains_[n_ + v].hi = move_domains_[n_ + v].lo;
+            if (!init[v]) init_domains_[v].hi = init_domains_[v].lo;
         }
     }
 
+    void add_initial_states() {
+        MoveProduct env_init(a_.env_vars, env_init_, init_domains_);
+        MoveProduct sys_init(a_.sys_vars, sys_init_, init_domains_);
+        const auto poll = [this] { check_limits(); };
+        env_init.set_poll(poll);
+        sys_init.set_poll(poll);
+        int32_t* values = slots_.data();
+        a_.init_group_begin.push_back(0);
+        if (!env_init.solve(values)) return;
+        // A state once per group: dropped variables can make (x, y) and (x, y2) one state.
+        PodVector<uint32_t>& group_of = group_of_;  // by state: the last group that listed it, + 1
+        env_init.for_each(values, [&] {
+            const auto group = static_cast<uint32_t>(a_.init_group_begin.size());
+            if (sys_init.solve(values)) {
+                sys_init.for_each(values, [&] {
+                    const uint32_t s = intern_state(values);
+                    if (s >= group_of.size()) group_of.resize(size_t{s} + 1, 0);
+                    if (group_of[s] != group) {
+                        group_of[s] = group;
+                        a_.init_group_states.push_back(s);
+                    }
+                    tick();
+                });
+            }
+            a_.init_group_begin.push_back(static_cast<uint32_t>(a_.init_group_states.size()));
+            tick();
+        });
+        group_of_ = {};
+    }
+
+    uint32_t intern_state(const int32_t* values) {
+        const auto [id, inserted] = states_.insert(values);
+        if (inserted) check_states();
+        return id;
+    }
+
+    void check_states() {
+        budget_.check_states(states_.size(), [this] { return how_far(); });
+    }
+
     uint32_t intern_input(const int32_t* next_values) {
-        std::vector<int32_t>& v = input_scratch_;
-        v.clear();
-        for (const uint32_t e : a_.env_vars) v.push_back(next_values[e]);
-        input_codec_.pack(v.data(), input_key_.data());
-        const auto [id, inserted] = input_table_.insert(input_key_.data());
-        if (inserted) a_.inputs.insert(a_.inputs.end(), v.begin(), v.end());
+        for (size_t k = 0; k < a_.env_vars.size(); ++k) input_scratch_[k] = next_values[a_.env_vars[k]];
+        const auto [id, inserted] = inputs_.insert(input_scratch_.data());
+        if (inserted) a_.inputs.insert(a_.inputs.end(), input_scratch_.begin(), input_scratch_.end());
         return id;
     }
 
     void expand(uint32_t s) {
         a_.codec.unpack(states_.key(s), slots_.data());
         a_.move_begin.push_back(static_cast<uint32_t>(a_.move_state.size()));
-        const auto xs = env_moves_.solutions(slots_.data());
-        for (uint32_t x = 0; x < xs.count; ++x) {
-            for (size_t k = 0; k < a_.env_vars.size(); ++k) slots_[n_ + a_.env_vars[k]] = xs[x][k];
-            a_.move_state.push_back(s);
-            a_.move_input.push_back(intern_input(slots_.data() + n_));
-            a_.edge_begin.push_back(static_cast<uint32_t>(a_.edge_target.size()));
-            const auto ys = sys_moves_.solutions(slots_.data());
-            if (!add_memoized_edges(a_.move_input.back(), ys.id)) add_edges(ys);
+        int32_t* slots = slots_.data();
+        int32_t* next = slots + n_;
+        if (env_moves_.solve(slots)) {
+            env_moves_.for_each(slots, [&] {
+                a_.move_state.push_back(s);
+                a_.move_input.push_back(intern_input(next));
+                a_.edge_begin.push_back(static_cast<uint32_t>(a_.edge_target.size()));
+                if (sys_moves_.solve(slots)) add_edges(slots, next);
+                tick();
+            });
         }
         ++explored_;
-        check_limits();
+        tick();
     }
 
-    // The successors of one move: (input, reply) for each reply in ys.
-    void add_edges(const MoveEnumerator::Solutions& ys) {
-        const auto first = static_cast<uint32_t>(a_.edge_target.size());
-        for (uint32_t y = 0; y < ys.count; ++y) {
-            for (size_t k = 0; k < a_.sys_vars.size(); ++k) slots_[n_ + a_.sys_vars[k]] = ys[y][k];
-            add_edge(intern_state(slots_.data() + n_));
+    // The successors of one move: (x', y') for each reply y'.
+    void add_edges(int32_t* slots, const int32_t* next) {
+        if (states_.dense()) {
+            const uint64_t base = states_.number(next, env_numbered_);
+            sys_moves_.for_each(slots, [&] {
+                const auto [id, inserted] = states_.insert_numbered(base + states_.number(next, sys_numbered_), next);
+                if (inserted) check_states();
+                add_edge(id);
+            });
+        } else {
+            sys_moves_.for_each(slots, [&] { add_edge(intern_state(next)); });
         }
-        if (ys.id != 0 && memo_.on) remember(a_.move_input.back(), ys.id, first);
     }
-
-    // The successor states of a move are a function of its input and its reply list: once
-    // interned, a repeated (input, reply list) pair is copied, not hashed again. Off when
-    // goals read next values (they are labelled edge by edge) or fewer than 4 in 5 look-ups find their pair
-    // (measured: at 60 % the copying does not pay for the look-ups).
-    bool add_memoized_edges(uint32_t input, uint32_t replies) {
-        if (replies == 0 || !memo_.on) return false;
-        ++memo_.lookups;
-        const auto it = memo_.index.find(memo_key(input, replies));
-        if (it == memo_.index.end()) {
-            if (memo_.lookups >= kMemoProbe && memo_.hits * 5 < memo_.lookups * 4) memo_ = Memo{};
-            return false;
-        }
-        ++memo_.hits;
-        const auto [offset, count] = it->second;
-        a_.edge_target.insert(a_.edge_target.end(), memo_.targets.begin() + offset,
-                              memo_.targets.begin() + offset + count);
-        return true;
-    }
-
-    void remember(uint32_t input, uint32_t replies, uint32_t first_edge) {
-        const auto offset = static_cast<uint32_t>(memo_.targets.size());
-        const auto count = static_cast<uint32_t>(a_.edge_target.size() - first_edge);
-        memo_.targets.insert(memo_.targets.end(), a_.edge_target.begin() + first_edge, a_.edge_target.end());
-        memo_.index.emplace(memo_key(input, replies), std::pair{offset, count});
-    }
-
-    static uint64_t memo_key(uint32_t input, uint32_t replies) { return (uint64_t{input} << 32) | replies; }
 
     void add_edge(uint32_t target) {
         const auto e = static_cast<uint32_t>(a_.edge_target.size());
@@ -233,51 +272,73 @@ private:
             if (e / 64 >= g.words.size()) g.words.push_back(0);
             if (g.formula->eval(slots_.data())) g.words[e / 64] |= uint64_t{1} << (e % 64);
         }
+        tick();
+    }
+
+    // Counts work; every 4096 steps checks the limits (memory, time) and reports progress.
+    void tick() {
+        if ((++ticks_ & 0xfff) == 0) check_limits();
+    }
+
+    [[nodiscard]] uint64_t working_bytes() const {
+        // edge_move is filled at the end: count it now. The tables count their next growth.
+        uint64_t b = a_.bytes() + a_.edge_target.size() * 4 + states_.bytes_after(4096) + inputs_.bytes_after(4096) +
+                     env_moves_.cache_bytes() + sys_moves_.cache_bytes() + group_of_.bytes();
+        for (const auto& g : edge_goals_) b += g.words.capacity() * 8;
+        return b;
+    }
+
+    [[nodiscard]] std::string how_far() const {
+        return "while building the arena, after " + std::to_string(explored_) + " of " +
+               std::to_string(states_.size()) + " states were expanded (" + std::to_string(a_.edge_target.size()) +
+               " edges)";
     }
 
     void check_limits() {
-        if ((explored_ & 0xfff) != 0) return;
-        // edge_move is filled at the end: count it now.
-        const uint64_t bytes = a_.bytes() + a_.edge_target.size() * 4 + states_.bytes() + env_moves_.cache_bytes() +
-                               sys_moves_.cache_bytes() + memo_.bytes();
-        if (bytes > limits_.max_memory_bytes)
-            throw ResourceLimit("the arena needs " + std::to_string(bytes >> 20) + " MiB, beyond --max-memory " +
-                                std::to_string(limits_.max_memory_bytes >> 20) + " MiB, after " +
-                                std::to_string(explored_) + " of " + std::to_string(states_.size()) +
-                                " states were expanded");
-        if (a_.edge_target.size() > std::numeric_limits<uint32_t>::max() / 2)
-            throw ResourceLimit("the arena exceeds 2^31 edges after " + std::to_string(explored_) + " states");
+        budget_.check(working_bytes(), [this] { return how_far(); });
+        if (a_.edge_target.size() > std::numeric_limits<uint32_t>::max() / 2 ||
+            a_.move_state.size() > std::numeric_limits<uint32_t>::max() / 2)
+            throw ResourceLimit("the arena exceeds 2^31 edges or moves " + how_far());
         const auto now = std::chrono::steady_clock::now();
-        if (limits_.progress && now - last_progress_ > std::chrono::seconds(1)) {
+        if (options_.progress && now - last_progress_ > std::chrono::seconds(1)) {
             last_progress_ = now;
-            limits_.progress(Progress{"arena", states_.size(), a_.edge_target.size(), 0});
+            options_.progress(Progress{"arena", states_.size(), a_.edge_target.size(), 0});
         }
     }
 
     void finish() {
-        memo_ = Memo{};  // before the reverse edges: it is not needed any more
         const uint32_t n = states_.size();
+        const uint64_t m = a_.edge_target.size();
+        // rev_begin, rev_edge, edge_move, the fill pointers, the goal and initial bitsets.
+        const uint64_t goals = std::max<size_t>(env_goal_f_.size(), 1) + std::max<size_t>(sys_goal_f_.size(), 1);
+        budget_.need(working_bytes(), (uint64_t{n} + 1) * 8 + m * 8 + goals * (m / 8 + 8) + uint64_t{n} * 3 / 8, [&] {
+            return "while finishing the arena (" + std::to_string(n) + " states, " + std::to_string(m) + " edges)";
+        });
         a_.move_begin.push_back(static_cast<uint32_t>(a_.move_state.size()));
         a_.edge_begin.push_back(static_cast<uint32_t>(a_.edge_target.size()));
-        a_.packed = states_.keys();
-        const uint32_t m = a_.num_edges();
+        a_.packed = states_.take_keys();
+        states_ = StateTable(StateCodec(), 0);
+        inputs_ = StateTable(StateCodec(), 0);
         // Reverse edges by counting sort on the target.
         a_.rev_begin.assign(size_t{n} + 1, 0);
         for (const uint32_t t : a_.edge_target) ++a_.rev_begin[t + 1];
         for (uint32_t t = 0; t < n; ++t) a_.rev_begin[t + 1] += a_.rev_begin[t];
         a_.rev_edge.resize(m);
-        std::vector<uint32_t> fill(a_.rev_begin.begin(), a_.rev_begin.end() - 1);
+        PodVector<uint32_t> fill(a_.rev_begin.begin(), a_.rev_begin.end() - 1);
         for (uint32_t e = 0; e < m; ++e) a_.rev_edge[fill[a_.edge_target[e]]++] = e;
-        a_.edge_move.reserve(m);
+        fill = {};
+        a_.edge_move.reserve_exactly(m);
         for (uint32_t mv = 0; mv < a_.num_moves(); ++mv)
             a_.edge_move.insert(a_.edge_move.end(), a_.edge_begin[mv + 1] - a_.edge_begin[mv], mv);
         // An empty goal list is one TRUE goal.
-        a_.env_goals.assign(std::max<size_t>(env_goal_f_.size(), 1), Bitset(m, env_goal_f_.empty()));
-        a_.sys_goals.assign(std::max<size_t>(sys_goal_f_.size(), 1), Bitset(m, sys_goal_f_.empty()));
+        const auto edges = static_cast<uint32_t>(m);
+        a_.env_goals.assign(std::max<size_t>(env_goal_f_.size(), 1), Bitset(edges, env_goal_f_.empty()));
+        a_.sys_goals.assign(std::max<size_t>(sys_goal_f_.size(), 1), Bitset(edges, sys_goal_f_.empty()));
         for (const auto& g : edge_goals_)
             for (size_t w = 0; w < g.words.size(); ++w)
                 for (uint64_t bits = g.words[w]; bits != 0; bits &= bits - 1)
                     (*g.bits)[g.index].set(static_cast<uint32_t>(w * 64 + static_cast<size_t>(std::countr_zero(bits))));
+        edge_goals_.clear();
         // Initial conditions over the reachable states.
         a_.initial = Bitset(n);
         for (const uint32_t s : a_.init_group_states) a_.initial.set(s);
@@ -285,12 +346,13 @@ private:
         a_.sys_init = Bitset(n);
         std::vector<int32_t> values(2 * size_t{n_}, 0);
         for (uint32_t s = 0; s < n; ++s) {
-            a_.codec.unpack(states_.key(s), values.data());
+            a_.codec.unpack(a_.packed.data() + size_t{s} * a_.codec.words(), values.data());
             a_.env_init.assign(s, all_hold(env_init_, values.data()));
             a_.sys_init.assign(s, all_hold(sys_init_, values.data()));
             label(env_goal_f_, a_.env_goals, s, values.data());
             label(sys_goal_f_, a_.sys_goals, s, values.data());
         }
+        GR1X_ASSERT(a_.num_states() == n && a_.rev_begin[n] == m && a_.edge_move.size() == m);
     }
 
     // A goal that reads only the current state labels all of that state's edges alike
@@ -325,36 +387,35 @@ private:
         return true;
     }
 
-    const Gr1Spec& spec_;
-    const ArenaLimits& limits_;
+    const ArenaOptions& options_;
+    ResourceBudget& budget_;
     uint32_t n_;
     std::vector<SlotDomain> domains_;
+    std::vector<SlotDomain> move_domains_, init_domains_;  // with the collapsed variables
     Arena a_;
-    PackedTable states_;
-    StateCodec input_codec_;
-    PackedTable input_table_;
-    MoveEnumerator env_moves_;
-    MoveEnumerator sys_moves_;
+    StateTable states_;
+    StateTable inputs_;
+    std::vector<uint32_t> env_numbered_, sys_numbered_;  // states_.numbered() by player
+    MoveProduct env_moves_;
+    MoveProduct sys_moves_;
     std::vector<CompiledFormula> env_init_, sys_init_, env_goal_f_, sys_goal_f_;
     std::vector<EdgeGoal> edge_goals_;
-    struct Memo {
-        bool on = false;
-        uint64_t lookups = 0;
-        uint64_t hits = 0;
-        std::unordered_map<uint64_t, std::pair<uint32_t, uint32_t>> index;  // -> (offset, count) in targets
-        std::vector<uint32_t> targets;
-        [[nodiscard]] uint64_t bytes() const { return targets.capacity() * 4 + index.size() * 32; }
-    };
-    static constexpr uint64_t kMemoProbe = 1U << 16;  // lookups before the hit rate is judged
-    Memo memo_;
     std::vector<int32_t> slots_, input_scratch_;
-    std::vector<uint64_t> key_, input_key_;
+    PodVector<uint32_t> group_of_;  // while the initial states are enumerated
     uint64_t explored_ = 0;
-    std::chrono::steady_clock::time_point start_, last_progress_;
+    uint64_t ticks_ = 0;
+    std::chrono::steady_clock::time_point last_progress_;
 };
 
 }  // namespace
 
-Arena build_arena(const Gr1Spec& spec, const ArenaLimits& limits) { return ArenaBuilder(spec, limits).build(); }
+Arena build_arena(const Gr1Spec& spec, const ArenaOptions& options, ResourceBudget& budget) {
+    return ArenaBuilder(spec, options, budget).build();
+}
+
+Arena build_arena(const Gr1Spec& spec, const ArenaOptions& options) {
+    ResourceBudget budget(options.limits);
+    return build_arena(spec, options, budget);
+}
 
 }  // namespace gr1x

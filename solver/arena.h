@@ -8,9 +8,11 @@
 #include <vector>
 
 #include "solver/bitset.h"
+#include "solver/pod_vector.h"
 #include "solver/progress.h"
-#include "solver/strategy.h"
+#include "solver/resource_budget.h"
 #include "solver/state_codec.h"
+#include "solver/strategy.h"
 #include "spec/gr1_spec.h"
 
 namespace gr1x {
@@ -20,28 +22,31 @@ struct Arena {
     uint32_t num_vars = 0;
     std::vector<uint32_t> env_vars;  // variable indices of each player, in spec order
     std::vector<uint32_t> sys_vars;
+    // Variables left out of the state because no transition or goal reads their current
+    // value (ArenaOptions::drop_unread_variables): state() gives them their lowest value.
+    std::vector<uint32_t> dropped_vars;
 
-    std::vector<uint64_t> packed;      // codec.words() words per state
-    std::vector<uint32_t> move_begin;  // state -> its moves [move_begin[s], move_begin[s+1])
-    std::vector<uint32_t> move_state;  // move -> source state
-    std::vector<uint32_t> move_input;  // move -> input id (values in `inputs`)
-    std::vector<uint32_t> edge_begin;  // move -> its edges [edge_begin[m], edge_begin[m+1])
-    std::vector<uint32_t> edge_target; // edge -> successor state
-    std::vector<uint32_t> edge_move;   // edge -> move
-    std::vector<uint32_t> rev_begin;   // state -> incoming edges [rev_begin[t], rev_begin[t+1])
-    std::vector<uint32_t> rev_edge;
-    std::vector<int32_t> inputs;       // env_vars.size() values per input id
+    PodVector<uint64_t> packed;       // codec.words() words per state
+    PodVector<uint32_t> move_begin;   // state -> its moves [move_begin[s], move_begin[s+1])
+    PodVector<uint32_t> move_state;   // move -> source state
+    PodVector<uint32_t> move_input;   // move -> input id (values in `inputs`)
+    PodVector<uint32_t> edge_begin;   // move -> its edges [edge_begin[m], edge_begin[m+1])
+    PodVector<uint32_t> edge_target;  // edge -> successor state
+    PodVector<uint32_t> edge_move;    // edge -> move
+    PodVector<uint32_t> rev_begin;    // state -> incoming edges [rev_begin[t], rev_begin[t+1])
+    PodVector<uint32_t> rev_edge;
+    PodVector<int32_t> inputs;  // env_vars.size() values per input id
 
     // One bitset over edges per goal; an empty goal list of the spec is one TRUE goal.
     std::vector<Bitset> env_goals;
     std::vector<Bitset> sys_goals;
 
     Bitset initial;   // theta_e & theta_s
-    Bitset env_init;  // theta_e (over reachable states)
-    Bitset sys_init;  // theta_s (over reachable states)
+    Bitset env_init;  // theta_e (over reachable states; only when no variable is dropped)
+    Bitset sys_init;  // theta_s (likewise)
     // Each input x with theta_e(x), with the initial states (x, y), theta_s(x, y): CSR.
-    std::vector<uint32_t> init_group_begin;
-    std::vector<uint32_t> init_group_states;
+    PodVector<uint32_t> init_group_begin;
+    PodVector<uint32_t> init_group_states;
 
     [[nodiscard]] uint32_t num_states() const { return static_cast<uint32_t>(move_begin.size() - 1); }
     [[nodiscard]] uint32_t num_moves() const { return static_cast<uint32_t>(move_state.size()); }
@@ -57,13 +62,23 @@ struct Arena {
 // `init`? `all`: every initial state is in w; otherwise every initial input has one.
 bool initial_condition_holds(const Arena& a, const Bitset& w, InitSemantics init);
 
-struct ArenaLimits {
-    uint64_t max_states = 20'000'000;
-    uint64_t max_memory_bytes = 16ULL << 30;
+struct ArenaOptions {
+    ResourceLimits limits;
     std::function<void(const Progress&)> progress;
+    // Leave out of the state every variable whose current value no transition or goal
+    // reads (its value is only ever read primed): states that differ only there have the
+    // same moves, successors and goals, so the game keeps its winner; the counts and
+    // Arena::state() then see the reduced state.
+    bool drop_unread_variables = false;
 };
 
-// Builds the arena breadth-first; throws ResourceLimit when a limit is reached.
-Arena build_arena(const Gr1Spec& spec, const ArenaLimits& limits);
+// The variables whose current value no transition or goal of `spec` reads.
+std::vector<uint32_t> unread_variables(const Gr1Spec& spec);
+
+// Builds the arena breadth-first; throws ResourceLimit when a limit of `budget` (or of
+// options.limits) is reached, also in the middle of one state's moves. The arena's bytes
+// stay counted in `budget` (held) when it returns.
+Arena build_arena(const Gr1Spec& spec, const ArenaOptions& options, ResourceBudget& budget);
+Arena build_arena(const Gr1Spec& spec, const ArenaOptions& options = {});
 
 }  // namespace gr1x

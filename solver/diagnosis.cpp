@@ -17,8 +17,9 @@ std::string_view failure_name(Failure f) {
 
 namespace {
 
-bool wins(const Arena& a, const GoalSets& goals, InitSemantics init) {
+bool wins(const Arena& a, const GoalSets& goals, InitSemantics init, const ResourceBudget* budget) {
     SysFixpointOptions o;
+    o.budget = budget;
     o.keep_going = [&](const Bitset& upper) { return initial_condition_holds(a, upper, init); };
     const SysFixpoint fp = solve_sys_fixpoint(a, goals, o);
     return fp.complete && initial_condition_holds(a, fp.winning, init);
@@ -151,7 +152,8 @@ std::string goal_words(const Gr1Spec& spec, uint32_t j) {
     return "goal '" + p.sentence + "'" + (p.pos.line > 0 ? " (line " + std::to_string(p.pos.line) + ")" : "");
 }
 
-void explain_vacuity(const Gr1Spec& spec, const Arena& a, InitSemantics init, Diagnosis& d) {
+void explain_vacuity(const Gr1Spec& spec, const Arena& a, InitSemantics init, Diagnosis& d,
+                     const ResourceBudget* budget) {
     if (a.num_init_groups() == 0) {
         d.vacuous = true;
         d.findings.emplace_back("Environment initial condition is unsatisfiable.");
@@ -174,7 +176,7 @@ void explain_vacuity(const Gr1Spec& spec, const Arena& a, InitSemantics init, Di
     }
     GoalSets g = goals_of(a);
     g.sys.assign(1, Bitset(a.num_edges()));  // the robot aims only at breaking the assumptions
-    if (!wins(a, g, init)) return;
+    if (!wins(a, g, init, budget)) return;
     d.vacuous = true;
     const Bitset keepable = env_can_keep_its_goals(a);
     bool from_start = true;
@@ -193,9 +195,10 @@ void explain_vacuity(const Gr1Spec& spec, const Arena& a, InitSemantics init, Di
     }
 }
 
-void explain_failure(const Gr1Spec& spec, const Arena& a, InitSemantics init, Diagnosis& d) {
+void explain_failure(const Gr1Spec& spec, const Arena& a, InitSemantics init, Diagnosis& d,
+                     const ResourceBudget* budget) {
     GoalSets safety{{Bitset(a.num_edges(), true)}, {Bitset(a.num_edges(), true)}};
-    d.failure = wins(a, safety, init) ? Failure::Livelock : Failure::Deadlock;
+    d.failure = wins(a, safety, init, budget) ? Failure::Livelock : Failure::Deadlock;
     d.unsatisfiable = !cooperatively_satisfiable(a, init);
     for (uint32_t j = 0; j < spec.part(Part::SysGoals).size(); ++j)
         if (a.sys_goals[j].none()) d.unreachable_goals.push_back(j);
@@ -203,7 +206,7 @@ void explain_failure(const Gr1Spec& spec, const Arena& a, InitSemantics init, Di
         GoalSets g = goals_of(a);
         for (uint32_t i = 1; i <= a.sys_goals.size(); ++i) {
             g.sys.assign(a.sys_goals.begin(), a.sys_goals.begin() + i);
-            if (!wins(a, g, init)) {
+            if (!wins(a, g, init, budget)) {
                 d.culprit_goal = i - 1;
                 break;
             }
@@ -232,14 +235,21 @@ void explain_failure(const Gr1Spec& spec, const Arena& a, InitSemantics init, Di
 
 }  // namespace
 
-Diagnosis diagnose(const Gr1Spec& spec, const Arena& arena, InitSemantics init, bool realizable) {
+Diagnosis diagnose(const Gr1Spec& spec, const Arena& arena, InitSemantics init, bool realizable,
+                   const ResourceBudget* budget) {
+    if (budget != nullptr) {
+        // Copies of the goal sets (edges), the strongly connected components (states).
+        const uint64_t goals = arena.env_goals.size() + arena.sys_goals.size() + 2;
+        const uint64_t bytes = goals * (arena.num_edges() / 8 + 8) + uint64_t{arena.num_states()} * 32;
+        budget->need(0, bytes, [] { return std::string("before the diagnosis"); });
+    }
     Diagnosis d;
     d.realizable = realizable;
     if (realizable) {
-        explain_vacuity(spec, arena, init, d);
+        explain_vacuity(spec, arena, init, d, budget);
         if (!d.vacuous) d.summary = "Realizable: a controller exists.";
     } else {
-        explain_failure(spec, arena, init, d);
+        explain_failure(spec, arena, init, d, budget);
     }
     return d;
 }

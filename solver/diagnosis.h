@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "solver/arena.h"
+#include "solver/resource_budget.h"
 #include "spec/gr1_spec.h"
 
 namespace gr1x {
@@ -28,7 +29,8 @@ struct Diagnosis {
 };
 
 // `realizable` is the verdict solve() gave on the same arena and semantics. Works on that
-// arena alone (no second arena is built).
-Diagnosis diagnose(const Gr1Spec& spec, const Arena& arena, InitSemantics init, bool realizable);
+// arena alone (no second arena is built). `budget` (if any) bounds its fixpoints.
+Diagnosis diagnose(const Gr1Spec& spec, const Arena& arena, InitSemantics init, bool realizable,
+                   const ResourceBudget* budget = nullptr);
 
 }  // namespace gr1x

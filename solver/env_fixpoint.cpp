@@ -1,13 +1,27 @@
 #include "solver/env_fixpoint.h"
 
+#include <string>
+
 namespace gr1x {
 
 namespace {
 
 class EnvSolver {
 public:
-    EnvSolver(const Arena& a, bool witnesses)
-        : a_(a), witnesses_(witnesses), count_(a.num_moves()), dead_(a.num_moves()), queue_(a.num_states()) {}
+    EnvSolver(const Arena& a, bool witnesses, const ResourceBudget* budget)
+        : a_(a), witnesses_(witnesses), budget_(budget) {
+        const uint64_t n = a.num_states();
+        const uint64_t goals = uint64_t{a.sys_goals.size()} * a.env_goals.size();
+        // count_, dead_, queue_, level, prevented, a few bitsets; the witnesses and one
+        // nu Y's moves per environment goal.
+        working_ = uint64_t{a.num_moves()} * 4 + a.num_moves() / 8 + n * 12 + 6 * (n / 8 + 8) +
+                   (witnesses ? (goals + a.env_goals.size()) * n * 4 : 0);
+        if (budget_ != nullptr)
+            budget_->need(0, working_, [] { return std::string("before the counterstrategy's fixpoint"); });
+        count_.resize(a.num_moves());
+        dead_ = Bitset(a.num_moves());
+        queue_.resize(n);
+    }
 
     EnvFixpoint run() {
         const uint32_t n = a_.num_states();
@@ -70,6 +84,8 @@ private:
     Bitset mu_x(const Bitset& z, const Bitset& y, uint32_t j, uint32_t i, std::vector<uint32_t>& witness) {
         const Bitset& js = a_.sys_goals[j];
         const Bitset& je = a_.env_goals[i];
+        ++passes_;
+        check_limits();
         Bitset x(a_.num_states());
         uint32_t head = 0;
         uint32_t tail = 0;
@@ -81,6 +97,7 @@ private:
             queue_[tail++] = s;
         };
         for (uint32_t m = 0; m < a_.num_moves(); ++m) {
+            if ((m & 0xffff) == 0xffff) check_limits();
             uint32_t pending = 0;
             bool dead = false;
             for (uint32_t e = a_.edge_begin[m]; e < a_.edge_begin[m + 1] && !dead; ++e) {
@@ -94,6 +111,7 @@ private:
             if (!dead && pending == 0) join(m);
         }
         while (head < tail) {
+            if ((head & 0xffff) == 0xffff) check_limits();
             const uint32_t t = queue_[head++];
             if (!y.test(t)) continue;
             const bool t_in_z = z.test(t);
@@ -107,8 +125,19 @@ private:
         return x;
     }
 
+    void check_limits() const {
+        if (budget_ == nullptr) return;
+        budget_->check(working_, [this] {
+            return "in the environment's fixpoint, after " + std::to_string(passes_) + " passes over " +
+                   std::to_string(a_.num_states()) + " states";
+        });
+    }
+
     const Arena& a_;
     bool witnesses_;
+    const ResourceBudget* budget_;
+    uint64_t working_ = 0;
+    uint64_t passes_ = 0;
     std::vector<uint32_t> count_;
     Bitset dead_;
     std::vector<uint32_t> queue_;
@@ -116,6 +145,8 @@ private:
 
 }  // namespace
 
-EnvFixpoint solve_env_fixpoint(const Arena& arena, bool witnesses) { return EnvSolver(arena, witnesses).run(); }
+EnvFixpoint solve_env_fixpoint(const Arena& arena, bool witnesses, const ResourceBudget* budget) {
+    return EnvSolver(arena, witnesses, budget).run();
+}
 
 }  // namespace gr1x

@@ -9,6 +9,7 @@
 
 #include "solver/arena.h"
 #include "solver/bitset.h"
+#include "solver/resource_budget.h"
 
 namespace gr1x {
 
@@ -22,6 +23,7 @@ struct EnvFixpoint {
     static constexpr uint32_t kNoMove = 0xffffffffU;
 };
 
-EnvFixpoint solve_env_fixpoint(const Arena& arena, bool witnesses);
+// `budget` (if any) is checked before the witnesses are allocated and during every pass.
+EnvFixpoint solve_env_fixpoint(const Arena& arena, bool witnesses, const ResourceBudget* budget = nullptr);
 
 }  // namespace gr1x

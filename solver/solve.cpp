@@ -51,9 +51,16 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options) {
     const InitSemantics init = options.init.value_or(spec.init);
     SolveResult result;
     auto t0 = std::chrono::steady_clock::now();
-    const Arena arena = build_arena(spec, ArenaLimits{options.max_states, options.max_memory_bytes, options.progress});
+    ArenaOptions ao;
+    ao.limits = ResourceLimits{options.max_states, options.max_memory_bytes, options.deadline};
+    ao.progress = options.progress;
+    ao.drop_unread_variables =
+        options.drop_unread_variables && !options.strategy && !options.counterstrategy && !options.exact_counts;
+    ResourceBudget budget(ao.limits);
+    const Arena arena = build_arena(spec, ao, budget);
     result.stats.arena_seconds = seconds_since(t0);
     result.stats.states = arena.num_states();
+    result.stats.dropped_variables = static_cast<uint32_t>(arena.dropped_vars.size());
     result.stats.env_moves = arena.num_moves();
     result.stats.edges = arena.num_edges();
     result.stats.arena_bytes = arena.bytes();
@@ -66,6 +73,7 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options) {
     SysFixpointOptions fo;
     fo.ranks = options.strategy;
     fo.progress = options.progress;
+    fo.budget = &budget;
     if (!options.exact_counts)
         fo.keep_going = [&](const Bitset& upper) { return initial_condition_holds(arena, upper, init); };
     const SysFixpoint fp = solve_sys_fixpoint(arena, fo);
@@ -73,21 +81,28 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options) {
     result.stats.fixpoint_iterations = fp.iterations;
     result.stats.attractor_passes = fp.attractor_passes;
     result.realizable = fp.complete && initial_condition_holds(arena, fp.winning, init);
-    result.counts = count(arena, fp.winning, fp.complete);
+    result.counts = count(arena, fp.winning, fp.complete && arena.dropped_vars.empty());
+    budget.hold(fp.rank.size() * uint64_t{arena.num_states()} * 8);  // rank and cell, while the strategy is built
 
     t0 = std::chrono::steady_clock::now();
     if (result.realizable && options.strategy) {
         if (options.progress) options.progress(Progress{"strategy", arena.num_states(), arena.num_edges(), 0});
-        result.strategy = build_strategy(arena, fp, init);
+        result.strategy = build_strategy(arena, fp, init, &budget);
     }
-    if (options.diagnose) result.diagnosis = diagnose(spec, arena, init, result.realizable);
+    if (options.diagnose) result.diagnosis = diagnose(spec, arena, init, result.realizable, &budget);
     if (!result.realizable && options.counterstrategy) {
         if (options.progress) options.progress(Progress{"counterstrategy", arena.num_states(), arena.num_edges(), 0});
+        const auto counterstrategy_on = [&](const Arena& a) {
+            const EnvFixpoint efp = solve_env_fixpoint(a, true, &budget);
+            budget.hold(uint64_t{a.num_states()} * 4 * (2 + a.sys_goals.size() * a.env_goals.size()));
+            return build_counterstrategy(a, efp, init, &budget);
+        };
         if (options.counterstrategy_for_failure && result.diagnosis) {
+            budget.hold(arena.bytes());  // the copy with fewer goals
             const Arena failed = arena_of_failure(arena, *result.diagnosis);
-            result.counterstrategy = build_counterstrategy(failed, solve_env_fixpoint(failed, true), init);
+            result.counterstrategy = counterstrategy_on(failed);
         } else {
-            result.counterstrategy = build_counterstrategy(arena, solve_env_fixpoint(arena, true), init);
+            result.counterstrategy = counterstrategy_on(arena);
         }
     }
     result.stats.extraction_seconds = seconds_since(t0);

@@ -9,24 +9,31 @@
 
 #include "solver/diagnosis.h"
 #include "solver/progress.h"
+#include "solver/resource_budget.h"
 #include "solver/strategy.h"
 #include "spec/gr1_spec.h"
 
 namespace gr1x {
 
 struct SolveOptions {
-    std::optional<InitSemantics> init;        // default: the spec's own
-    uint64_t max_states = 20'000'000;         // ResourceLimit beyond
-    uint64_t max_memory_bytes = 16ULL << 30;  // ResourceLimit beyond (arena estimate)
-    bool strategy = false;                    // extract a controller when realizable
-    bool counterstrategy = false;             // extract a counterstrategy when unrealizable
-    bool exact_counts = false;                // no early exit: compute the whole winning region
-    bool diagnose = false;                    // classify the result (see diagnosis.h)
+    std::optional<InitSemantics> init;  // default: the spec's own
+    uint64_t max_states = 20'000'000;   // ResourceLimit beyond
+    // ResourceLimit beyond: the arena, the fixpoints' ranks and witnesses, the strategy or
+    // counterstrategy under construction, the diagnosis' copies (estimates, checked as they grow).
+    uint64_t max_memory_bytes = 16ULL << 30;
+    std::optional<Deadline> deadline;  // ResourceLimit after (--timeout)
+    bool strategy = false;             // extract a controller when realizable
+    bool counterstrategy = false;      // extract a counterstrategy when unrealizable
+    bool exact_counts = false;         // no early exit: compute the whole winning region
+    bool diagnose = false;             // classify the result (see diagnosis.h)
     // With counterstrategy and diagnose: the counterstrategy against what failed, on the
     // same arena: for a deadlock the safety game (no goal on either side: every play ends
     // in a deadlock), for a livelock the system goals up to the culprit (fewer goals, a
     // smaller fixpoint). The explanation needs no more.
     bool counterstrategy_for_failure = false;
+    // Leave out of the state the variables whose current value no transition or goal reads
+    // (ArenaOptions::drop_unread_variables) when neither a machine nor exact counts are asked for.
+    bool drop_unread_variables = true;
     std::function<void(const Progress&)> progress;  // called about once a second, may be empty
 };
 
@@ -38,11 +45,12 @@ struct SolveCounts {
     uint64_t winning_env_init = 0;  // |W & theta_e|
     uint64_t winning_sys_init = 0;  // |W & theta_s|
     uint64_t winning_both = 0;      // |W & theta_e & theta_s|
-    bool exact = false;             // false when the fixpoint stopped early
+    bool exact = false;             // false when the fixpoint stopped early or variables were dropped
 };
 
 struct SolveStats {
     uint64_t states = 0;
+    uint32_t dropped_variables = 0;  // left out of the state (SolveOptions::drop_unread_variables)
     uint64_t env_moves = 0;
     uint64_t edges = 0;
     uint64_t arena_bytes = 0;

@@ -1,16 +1,47 @@
 #include "solver/strategy_builder.h"
 
-#include <map>
 #include <stdexcept>
-#include <tuple>
+#include <string>
+#include <unordered_map>
 
 namespace gr1x {
 
 namespace {
 
+constexpr uint32_t kNone = UINT32_MAX;
+
+// What a machine under construction holds, checked against the budget as it grows.
+class MachineAccount {
+public:
+    MachineAccount(const ResourceBudget* budget, const char* what, uint64_t fixed)
+        : budget_(budget), what_(what), bytes_(fixed) {
+        if (budget_ != nullptr) budget_->need(0, fixed, [this] { return std::string("before building the ") + what_; });
+    }
+    // A node of `values` values; successors are added by successors().
+    void node(size_t values, size_t node_size) {
+        // The node (twice: the vector grows), its valuation, its entry in the id map.
+        bytes_ += 2 * node_size + values * 4 + 16 + 48;
+        if ((++nodes_ & 0x3ff) == 0) check();
+    }
+    void successors(size_t count) { bytes_ += count * 4 + 16; }
+    void check() const {
+        if (budget_ == nullptr) return;
+        budget_->check(bytes_, [this] {
+            return std::string("while building the ") + what_ + ", after " + std::to_string(nodes_) + " nodes";
+        });
+    }
+
+private:
+    const ResourceBudget* budget_;
+    const char* what_;
+    uint64_t bytes_;
+    uint64_t nodes_ = 0;
+};
+
 class StrategyBuilder {
 public:
-    StrategyBuilder(const Arena& a, const SysFixpoint& fp) : a_(a), fp_(fp) {}
+    StrategyBuilder(const Arena& a, const SysFixpoint& fp, const ResourceBudget* budget)
+        : a_(a), fp_(fp), goals_(static_cast<uint32_t>(a.sys_goals.size())), account_(budget, "controller", 0) {}
 
     Strategy build(InitSemantics init) {
         for (uint32_t g = 0; g < a_.num_init_groups(); ++g) {
@@ -27,12 +58,14 @@ public:
 
 private:
     uint32_t node(uint32_t s, uint32_t j) {
-        const auto [it, inserted] = ids_.try_emplace({s, j}, static_cast<uint32_t>(out_.nodes.size()));
-        if (inserted) {
+        uint32_t& id = ids_.try_emplace(uint64_t{s} * goals_ + j, kNone).first->second;
+        if (id == kNone) {
+            id = static_cast<uint32_t>(out_.nodes.size());
             out_.nodes.push_back(StrategyNode{a_.state(s), j, {}});
             states_.push_back(s);
+            account_.node(a_.num_vars, sizeof(StrategyNode));
         }
-        return it->second;
+        return id;
     }
 
     // Lexicographic (Y iterate, X cell) of t for goal j.
@@ -75,6 +108,7 @@ private:
     void expand(uint32_t q) {
         const uint32_t s = states_[q];
         const uint32_t j = out_.nodes[q].goal;
+        account_.successors(a_.move_begin[s + 1] - a_.move_begin[s]);
         for (uint32_t m = a_.move_begin[s]; m < a_.move_begin[s + 1]; ++m) {
             bool reached = false;
             const uint32_t e = choose(s, j, m, reached);
@@ -85,14 +119,17 @@ private:
 
     const Arena& a_;
     const SysFixpoint& fp_;
+    uint32_t goals_;
+    MachineAccount account_;
     Strategy out_;
     std::vector<uint32_t> states_;
-    std::map<std::pair<uint32_t, uint32_t>, uint32_t> ids_;
+    std::unordered_map<uint64_t, uint32_t> ids_;  // node id by (state, goal)
 };
 
 class CounterstrategyBuilder {
 public:
-    CounterstrategyBuilder(const Arena& a, const EnvFixpoint& fp) : a_(a), fp_(fp) {}
+    CounterstrategyBuilder(const Arena& a, const EnvFixpoint& fp, const ResourceBudget* budget)
+        : a_(a), fp_(fp), account_(budget, "counterstrategy", 0) {}
 
     Counterstrategy build(InitSemantics init) {
         for (uint32_t g = 0; g < a_.num_init_groups(); ++g) {
@@ -112,8 +149,10 @@ public:
 
 private:
     uint32_t node(uint32_t s, uint32_t i, uint32_t j) {
-        const auto [it, inserted] = ids_.try_emplace({s, i, j}, static_cast<uint32_t>(out_.nodes.size()));
-        if (inserted) {
+        uint32_t& id =
+            ids_.try_emplace((uint64_t{s} * a_.sys_goals.size() + j) * a_.env_goals.size() + i, kNone).first->second;
+        if (id == kNone) {
+            id = static_cast<uint32_t>(out_.nodes.size());
             const uint32_t m = fp_.witness[j][i][s];
             if (m == EnvFixpoint::kNoMove) throw std::logic_error("counterstrategy extraction: no witness move");
             CounterNode c;
@@ -124,8 +163,9 @@ private:
             c.deadlock = a_.edge_begin[m] == a_.edge_begin[m + 1];
             out_.nodes.push_back(std::move(c));
             pending_.push_back({s, m});
+            account_.node(2 * size_t{a_.num_vars}, sizeof(CounterNode));
         }
-        return it->second;
+        return id;
     }
 
     void expand(uint32_t q) {
@@ -133,6 +173,7 @@ private:
         const uint32_t i = out_.nodes[q].env_goal;
         const uint32_t j = out_.nodes[q].sys_goal;
         const auto env_goals = static_cast<uint32_t>(a_.env_goals.size());
+        account_.successors(a_.edge_begin[m + 1] - a_.edge_begin[m]);
         for (uint32_t e = a_.edge_begin[m]; e < a_.edge_begin[m + 1]; ++e) {
             const uint32_t t = a_.edge_target[e];
             uint32_t succ = 0;
@@ -147,19 +188,21 @@ private:
 
     const Arena& a_;
     const EnvFixpoint& fp_;
+    MachineAccount account_;
     Counterstrategy out_;
     std::vector<std::pair<uint32_t, uint32_t>> pending_;
-    std::map<std::tuple<uint32_t, uint32_t, uint32_t>, uint32_t> ids_;
+    std::unordered_map<uint64_t, uint32_t> ids_;  // node id by (state, j, i)
 };
 
 }  // namespace
 
-Strategy build_strategy(const Arena& arena, const SysFixpoint& fp, InitSemantics init) {
-    return StrategyBuilder(arena, fp).build(init);
+Strategy build_strategy(const Arena& arena, const SysFixpoint& fp, InitSemantics init, const ResourceBudget* budget) {
+    return StrategyBuilder(arena, fp, budget).build(init);
 }
 
-Counterstrategy build_counterstrategy(const Arena& arena, const EnvFixpoint& fp, InitSemantics init) {
-    return CounterstrategyBuilder(arena, fp).build(init);
+Counterstrategy build_counterstrategy(const Arena& arena, const EnvFixpoint& fp, InitSemantics init,
+                                      const ResourceBudget* budget) {
+    return CounterstrategyBuilder(arena, fp, budget).build(init);
 }
 
 }  // namespace gr1x

@@ -1,6 +1,7 @@
 #include "solver/sys_fixpoint.h"
 
 #include <algorithm>
+#include <string>
 
 namespace gr1x {
 
@@ -10,7 +11,15 @@ class SysSolver {
 public:
     SysSolver(const Arena& a, const std::vector<Bitset>& env_goals, const std::vector<Bitset>& sys_goals,
               const SysFixpointOptions& o)
-        : a_(a), env_goals_(env_goals), sys_goals_(sys_goals), o_(o), count_(a.num_moves()), queue_(a.num_states()) {}
+        : a_(a), env_goals_(env_goals), sys_goals_(sys_goals), o_(o) {
+        const uint64_t n = a.num_states();
+        const uint64_t ranks = o.ranks ? uint64_t{2} * sys_goals.size() * n * 4 : 0;
+        // count_, queue_, about six bitsets over the states, the ranks.
+        working_ = uint64_t{a.num_moves()} * 4 + n * 4 + 6 * (n / 8 + 8) + ranks;
+        if (o_.budget != nullptr) o_.budget->need(0, working_, [] { return std::string("before the fixpoint"); });
+        count_.resize(a.num_moves());
+        queue_.resize(n);
+    }
 
     // Chaotic (Gauss-Seidel) iteration of nu Z: Z := Z & muY_j(Z) for j = 0, 1, ... in
     // turn, each goal using the Z its predecessors just shrank. Z stays a superset of W
@@ -70,7 +79,7 @@ private:
         for (uint32_t r = 1;; ++r) {
             bool grew = false;
             for (uint32_t i = 0; i < env_goals_.size(); ++i) {
-                const Bitset x = nu_x(z, y, j, i);
+                const Bitset x = nu_x(z, y, sys_goals_[j], env_goals_[i]);
                 if (x == y) continue;
                 if (rank != nullptr) {
                     x.for_each([&](uint32_t s) {
@@ -92,15 +101,15 @@ private:
     // lands in X. X starts full and loses states whose some move has no good edge. States
     // of Y stay (each of their moves has an edge into the goal or into Y, as Y is the union
     // of earlier X's), so their moves are neither counted nor revisited.
-    Bitset nu_x(const Bitset& z, const Bitset& y, uint32_t j, uint32_t i) {
-        const Bitset& js = sys_goals_[j];
-        const Bitset& je = env_goals_[i];
+    Bitset nu_x(const Bitset& z, const Bitset& y, const Bitset& js, const Bitset& je) {
         const uint32_t n = a_.num_states();
         ++passes_;
+        check_limits();
         Bitset x(n, true);
         uint32_t head = 0;
         uint32_t tail = 0;
         for (uint32_t s = 0; s < n; ++s) {
+            if ((s & 0xffff) == 0xffff) check_limits();
             const uint32_t first = a_.move_begin[s];
             const uint32_t last = a_.move_begin[s + 1];
             if (y.test(s)) {
@@ -121,6 +130,7 @@ private:
             }
         }
         while (head < tail) {
+            if ((head & 0xffff) == 0xffff) check_limits();
             const uint32_t t = queue_[head++];
             const bool t_in_z = z.test(t);
             for (uint32_t k = a_.rev_begin[t]; k < a_.rev_begin[t + 1]; ++k) {
@@ -139,6 +149,14 @@ private:
         return x;
     }
 
+    void check_limits() const {
+        if (o_.budget == nullptr) return;
+        o_.budget->check(working_, [this] {
+            return "in the fixpoint, after " + std::to_string(passes_) + " attractor passes over " +
+                   std::to_string(a_.num_states()) + " states";
+        });
+    }
+
     // The count of a move of a state in Y: no pass decrements it to 0 (an arena has < 2^31 edges).
     static constexpr uint32_t kHeld = 1U << 31;
 
@@ -149,6 +167,7 @@ private:
     std::vector<uint32_t> count_;
     std::vector<uint32_t> queue_;
     uint64_t passes_ = 0;
+    uint64_t working_ = 0;
 };
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "solver/arena.h"
 #include "solver/bitset.h"
+#include "solver/resource_budget.h"
 
 namespace gr1x {
 
@@ -18,12 +19,15 @@ struct SysFixpointOptions {
     // (the initial condition is already lost).
     std::function<bool(const Bitset& upper_bound)> keep_going;
     std::function<void(const Progress&)> progress;
+    // Checked before the ranks are allocated and during every pass (memory: the arena is
+    // held in it; time). None: no limit.
+    const ResourceBudget* budget = nullptr;
 };
 
 struct SysFixpoint {
-    Bitset winning;             // W, or a superset when !complete
-    bool complete = true;       // false when keep_going stopped it
-    uint32_t iterations = 0;    // outer (Z) iterations
+    Bitset winning;                 // W, or a superset when !complete
+    bool complete = true;           // false when keep_going stopped it
+    uint32_t iterations = 0;        // outer (Z) iterations
     uint64_t attractor_passes = 0;  // inner nu X computations, each linear in the arena
     // ranks[j][s]: the mu Y iterate (1-based) in which s entered, 0 when not in Y_j;
     // cell[j][s]: the first environment goal i whose nu X held s there. Final iteration only.

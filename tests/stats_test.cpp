@@ -45,9 +45,15 @@ uint64_t number_before(const std::string& text, const std::string& word) {
 
 // hallway.regions is a corridor of 5 regions; the crowd sensor closes the door, the horn
 // follows the crowd. So the reachable states are (crowd, region) with the robot not in the
-// door while it senses a crowd: 2 * 5 - 1 = 9.
+// door while it senses a crowd: 2 * 5 - 1 = 9 (with --exact-counts, which keeps every
+// variable in the state; by default the crowd and the horn, which are read only primed,
+// are left out: 5 states).
 TEST(CheckStats, TableOnStderrNamesEveryPhase) {
-    const Streams s = gr1x("check --quiet --stats " + example("hallway_livelock.spec"));
+    const Streams reduced = gr1x("check --quiet --stats " + example("hallway_livelock.spec"));
+    EXPECT_EQ(number_before(reduced.err, "states"), 5U) << reduced.err;
+    EXPECT_NE(reduced.err.find("(2 variables read only primed left out of the state)"), std::string::npos)
+        << reduced.err;
+    const Streams s = gr1x("check --quiet --stats --exact-counts " + example("hallway_livelock.spec"));
     EXPECT_EQ(s.exit_code, 20) << s.err;
     for (const char* phase : {"parse", "arena build", "fixpoint", "diagnosis", "total", "peak memory"})
         EXPECT_NE(s.err.find(phase), std::string::npos) << phase << " missing from:\n" << s.err;

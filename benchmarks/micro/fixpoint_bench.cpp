@@ -19,7 +19,7 @@ Arena grid_arena(const benchmark::State& state, GridVariant variant) {
     p.doors = static_cast<uint32_t>(state.range(1));
     p.goals = 2;
     p.variant = variant;
-    return build_arena(make_grid_spec(p), ArenaLimits{});
+    return build_arena(make_grid_spec(p));
 }
 
 void set_edge_counters(benchmark::State& state, const Arena& a, uint64_t passes) {

@@ -24,7 +24,7 @@ void BM_ArenaBuild(benchmark::State& state) {
     uint64_t bytes = 0;
     uint64_t states = 0;
     for (auto _ : state) {
-        const Arena a = build_arena(spec, ArenaLimits{});
+        const Arena a = build_arena(spec);
         edges = a.num_edges();
         bytes = a.bytes();
         states = a.num_states();
@@ -32,13 +32,14 @@ void BM_ArenaBuild(benchmark::State& state) {
     }
     state.counters["states"] = static_cast<double>(states);
     state.counters["edges"] = static_cast<double>(edges);
-    state.counters["edges_per_s"] = benchmark::Counter(static_cast<double>(edges), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["edges_per_s"] =
+        benchmark::Counter(static_cast<double>(edges), benchmark::Counter::kIsIterationInvariantRate);
     state.counters["bytes_per_edge"] = static_cast<double>(bytes) / static_cast<double>(std::max<uint64_t>(1, edges));
 }
 
 void BM_Fixpoint(benchmark::State& state) {
     const Gr1Spec spec = make_grid_spec(params(state));
-    const Arena a = build_arena(spec, ArenaLimits{});
+    const Arena a = build_arena(spec);
     uint64_t passes = 0;
     for (auto _ : state) {
         const SysFixpoint fp = solve_sys_fixpoint(a, SysFixpointOptions{});

@@ -1,0 +1,161 @@
+// Every resource is bounded (issue 15): the reproducers of integer overflow and of limits
+// that did not hold inside one state's enumeration, each run through the gr1x program
+// (with --exact-counts, which keeps every variable in the state, so that the state space
+// really has 2^80 states; without it the unread variables are left out and it is solved):
+// exit 3 with what was reached and how far the work got, stopping within 10 % of the
+// limit (peak memory, checked when not under a sanitizer); option values are validated
+// (exit 1); integer domains that end at INT32_MAX are solved, not overflowed.
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "solver/solve.h"
+#include "spec/slugs/structured_reader.h"
+#include "tests/support/paths.h"
+
+namespace gr1x {
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
+std::string write_temp(const std::string& name, const std::string& text) {
+    const auto path = std::filesystem::temp_directory_path() / ("gr1x_limits_" + name);
+    std::ofstream(path) << text;
+    return path.string();
+}
+
+// The 40-input, 40-output spec with one trivial goal of issue 15.
+std::string forty_by_forty() {
+    std::string text = "[INPUT]\n";
+    for (int k = 0; k < 40; ++k) text += "i" + std::to_string(k) + "\n";
+    text += "[OUTPUT]\n";
+    for (int k = 0; k < 40; ++k) text += "o" + std::to_string(k) + "\n";
+    return text + "[SYS_LIVENESS]\no0 | i0 | !i0\n";
+}
+
+struct Outcome {
+    test::CommandResult result;
+    double seconds = 0;
+    uint64_t peak_kb = 0;  // the largest child so far (getrusage of the children)
+};
+
+Outcome gr1x(const std::string& args) {
+    const auto start = std::chrono::steady_clock::now();
+    Outcome r;
+    r.result = test::run_command(test::gr1x_binary() + " " + args);
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    rusage u{};
+    getrusage(RUSAGE_CHILDREN, &u);
+    r.peak_kb = static_cast<uint64_t>(u.ru_maxrss);
+    return r;
+}
+
+// First in this program, so that the children's peak memory is this run's.
+TEST(Limits, AMemoryLimitHoldsInsideOneStatesMoves) {
+    const std::string spec = write_temp("forty.structuredslugs", forty_by_forty());
+    const Outcome r = gr1x("check -q --exact-counts --max-memory 200M " + spec);
+    EXPECT_EQ(r.result.exit_code, 3) << r.result.output;
+    EXPECT_NE(r.result.output.find("beyond --max-memory 200 MiB"), std::string::npos) << r.result.output;
+    EXPECT_NE(r.result.output.find("while building the arena, after 0 of"), std::string::npos) << r.result.output;
+    // 10 % of the limit, and what any run takes (the program, its libraries, the parse).
+    if (!kSanitized) {
+        EXPECT_LT(r.peak_kb, 220U * 1024 + 16 * 1024) << r.result.output;
+    }
+}
+
+TEST(Limits, AStateLimitHoldsInsideOneStatesMoves) {
+    const std::string spec = write_temp("forty.structuredslugs", forty_by_forty());
+    const Outcome r = gr1x("check -q --exact-counts --max-states 100000 " + spec);
+    EXPECT_EQ(r.result.exit_code, 3) << r.result.output;
+    EXPECT_NE(r.result.output.find("beyond --max-states 100000 while building the arena"), std::string::npos)
+        << r.result.output;
+}
+
+// Without --exact-counts the 78 variables that nothing reads are left out: 4 states.
+TEST(Limits, TheUnreadVariablesOfTheFortyByFortySpecAreLeftOut) {
+    const std::string spec = write_temp("forty.structuredslugs", forty_by_forty());
+    const Outcome r = gr1x("check -q --json --max-states 100 " + spec);
+    EXPECT_EQ(r.result.exit_code, 10) << r.result.output;
+    EXPECT_NE(r.result.output.find("\"states\": 4\n"), std::string::npos) << r.result.output;
+}
+
+TEST(Limits, ATimeoutStopsTheArenaWithExit3) {
+    const std::string spec = write_temp("forty.structuredslugs", forty_by_forty());
+    const Outcome r = gr1x("check -q --exact-counts --timeout 1 --max-memory 4G " + spec);
+    EXPECT_EQ(r.result.exit_code, 3) << r.result.output;
+    EXPECT_NE(r.result.output.find("--timeout 1 s reached while building the arena, after"), std::string::npos)
+        << r.result.output;
+    if (!kSanitized) {
+        EXPECT_LT(r.seconds, 1.1 + 1.0);  // the limit, and starting the program
+    }
+}
+
+// x:2147483647...2147483647 overflowed the move search (UBSan; then unbounded memory).
+TEST(Limits, AnIntegerAtInt32MaxIsSolved) {
+    const std::string structured =
+        write_temp("max.structuredslugs", "[INPUT]\ne\n[OUTPUT]\nx:2147483647...2147483647\n");
+    EXPECT_EQ(gr1x("check -q " + structured).result.exit_code, 10);
+    const std::string two = write_temp("max2.structuredslugs",
+                                       "[INPUT]\ne\n[OUTPUT]\nx:2147483646...2147483647\n"
+                                       "[SYS_TRANS]\nx' + 0 >= 2147483646\n[SYS_LIVENESS]\nx = 2147483647\n");
+    EXPECT_EQ(gr1x("check -q " + two).result.exit_code, 10);
+    const std::string slugsin =
+        write_temp("max.slugsin",
+                   "[INPUT]\ne\n\n[OUTPUT]\nx@0.2147483646.2147483647\n\n[SYS_LIVENESS]\nx@0.2147483646.2147483647\n");
+    EXPECT_EQ(gr1x("check -q " + slugsin).result.exit_code, 10);
+    const std::string one_value = write_temp("max1.slugsin", "[INPUT]\ne\n\n[OUTPUT]\nx@0.2147483647.2147483647\n");
+    const auto r = gr1x("check -q " + one_value);
+    EXPECT_TRUE(r.result.exit_code == 10 || r.result.exit_code == 2) << r.result.output;
+}
+
+// One integer with two billion values: the initial states alone exceed the limits.
+TEST(Limits, AHugeDomainStopsAtEachLimit) {
+    const std::string spec = write_temp("huge.structuredslugs", "[INPUT]\ne\n[OUTPUT]\nx:0...2000000000\n");
+    const Outcome states = gr1x("check -q --exact-counts --max-states 100000 " + spec);
+    EXPECT_EQ(states.result.exit_code, 3) << states.result.output;
+    EXPECT_NE(states.result.output.find("max-states"), std::string::npos);
+    const std::string big = write_temp("big.structuredslugs", "[INPUT]\ne\n[OUTPUT]\nx:0...100000000\n");
+    const Outcome memory = gr1x("check -q --exact-counts --max-memory 100M " + big);
+    EXPECT_EQ(memory.result.exit_code, 3) << memory.result.output;
+    EXPECT_NE(memory.result.output.find("beyond --max-memory 100 MiB"), std::string::npos) << memory.result.output;
+    EXPECT_EQ(gr1x("check -q --max-states 10 " + spec).result.exit_code, 10);  // x is read nowhere
+}
+
+TEST(Limits, OptionValuesAreValidated) {
+    const std::string spec = write_temp("max.structuredslugs", "[INPUT]\ne\n[OUTPUT]\nx:0...3\n");
+    for (const std::string bad : {"--max-memory 17179869184G", "--max-memory -1", "--max-memory 1X", "--max-memory ''",
+                                  "--max-states -1", "--max-states 1e6", "--max-states 99999999999999999999",
+                                  "--timeout 0", "--timeout -2", "--timeout abc", "--timeout inf"}) {
+        const auto r = gr1x("check -q " + bad + " " + spec);
+        EXPECT_EQ(r.result.exit_code, 1) << bad << ": " << r.result.output;
+    }
+    for (const std::string good :
+         {"--max-memory 16383G", "--max-memory 1T", "--max-memory 4096", "--max-states 0", "--timeout 0.5"}) {
+        const auto r = gr1x("check -q " + good + " " + spec);
+        EXPECT_TRUE(r.result.exit_code == 10 || r.result.exit_code == 3) << good << ": " << r.result.output;
+    }
+}
+
+// The library's deadline: solve() stops with ResourceLimit once it has passed.
+TEST(Limits, SolveStopsAtAPassedDeadline) {
+    const Gr1Spec spec = slugs::parse_structuredslugs(forty_by_forty(), "forty.structuredslugs");
+    SolveOptions o;
+    o.exact_counts = true;
+    o.deadline = Deadline::after(0.2);
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_THROW(solve(spec, o), ResourceLimit);
+    if (!kSanitized) {
+        EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.2 * 1.1 + 0.5);
+    }
+}
+
+}  // namespace
+}  // namespace gr1x
