@@ -15,7 +15,7 @@ public:
         const uint64_t n = a.num_states();
         const uint64_t ranks = o.ranks ? uint64_t{2} * sys_goals.size() * n * 4 : 0;
         // count_, queue_, about six bitsets over the states, the ranks.
-        working_ = uint64_t{a.num_moves()} * 4 + n * 4 + 6 * (n / 8 + 8) + ranks;
+        working_ = uint64_t{a.num_moves()} * 4 + n * 4 + 6 * (n / 8 + 8) + a.num_edges() / 8 + ranks;
         if (o_.budget != nullptr) o_.budget->need(0, working_, [] { return std::string("before the fixpoint"); });
         count_.resize(a.num_moves());
         queue_.resize(n);
@@ -30,7 +30,16 @@ public:
         SysFixpoint out;
         const uint32_t n = a_.num_states();
         const auto goals = static_cast<uint32_t>(sys_goals_.size());
-        Bitset z(n, true);
+        // Start from the safety region nu Z. cox(Z), one linear pass: W lies within it,
+        // and a deadlock the environment can force is found before any goal is looked at
+        // (a safety game, every goal TRUE, is solved by it and one confirming pass).
+        Bitset z = safe_region();
+        if (o_.keep_going && !o_.keep_going(z)) {
+            out.winning = std::move(z);
+            out.complete = false;
+            out.attractor_passes = passes_;
+            return out;
+        }
         if (o_.ranks) {
             out.rank.assign(goals, std::vector<uint32_t>(n, 0));
             out.cell.assign(goals, std::vector<uint32_t>(n, 0));
@@ -147,6 +156,12 @@ private:
             }
         }
         return x;
+    }
+
+    // nu Z. cox(Z): nu X with every edge good through X alone (no goal, Y empty).
+    Bitset safe_region() {
+        const Bitset none(a_.num_edges());
+        return nu_x(Bitset(a_.num_states(), true), Bitset(a_.num_states()), none, none);
     }
 
     void check_limits() const {
