@@ -27,9 +27,10 @@ bool wins(const Arena& a, const GoalSets& goals, InitSemantics init, const Resou
 
 GoalSets goals_of(const Arena& a) { return GoalSets{a.env_goals, a.sys_goals}; }
 
-// States from which some path (both players cooperating) visits every environment goal
-// infinitely often: backward reachability from the fair strongly connected components.
-Bitset env_can_keep_its_goals(const Arena& a) {
+// States from which some path (both players cooperating: any move, any reply) meets every
+// goal of `goals` infinitely often: backward reachability from the fair strongly connected
+// components (those with an internal edge in each goal). Linear in the arena.
+Bitset fair_reachable(const Arena& a, const std::vector<const Bitset*>& goals) {
     const uint32_t n = a.num_states();
     std::vector<uint32_t> index(n, UINT32_MAX), low(n, 0), comp(n, UINT32_MAX), stack;
     std::vector<std::pair<uint32_t, uint32_t>> call;  // (state, next edge position)
@@ -71,13 +72,13 @@ Bitset env_can_keep_its_goals(const Arena& a) {
             ++comps;
         }
     }
-    std::vector<std::vector<bool>> covered(comps, std::vector<bool>(a.env_goals.size(), false));
+    std::vector<std::vector<bool>> covered(comps, std::vector<bool>(goals.size(), false));
     for (uint32_t e = 0; e < a.num_edges(); ++e) {
         const uint32_t s = a.move_state[a.edge_move[e]];
         const uint32_t t = a.edge_target[e];
         if (comp[s] != comp[t]) continue;
-        for (size_t i = 0; i < a.env_goals.size(); ++i)
-            if (a.env_goals[i].test(e)) covered[comp[s]][i] = true;
+        for (size_t i = 0; i < goals.size(); ++i)
+            if (goals[i]->test(e)) covered[comp[s]][i] = true;
     }
     Bitset good(n);
     std::vector<uint32_t> queue;
@@ -101,44 +102,11 @@ Bitset env_can_keep_its_goals(const Arena& a) {
     return good;
 }
 
-// States from which some path meets `goal` on an edge into Z: backward reachability with
-// both players cooperating (any move, any reply).
-Bitset reach_goal(const Arena& a, const Bitset& goal, const Bitset& z) {
-    Bitset y(a.num_states());
-    std::vector<uint32_t> queue;
-    auto add = [&](uint32_t s) {
-        if (y.test(s)) return;
-        y.set(s);
-        queue.push_back(s);
-    };
-    for (uint32_t e = 0; e < a.num_edges(); ++e)
-        if (goal.test(e) && z.test(a.edge_target[e])) add(a.move_state[a.edge_move[e]]);
-    for (size_t h = 0; h < queue.size(); ++h) {
-        const uint32_t t = queue[h];
-        for (uint32_t k = a.rev_begin[t]; k < a.rev_begin[t + 1]; ++k) add(a.move_state[a.edge_move[a.rev_edge[k]]]);
-    }
-    return y;
-}
-
-// The specification with the environment's moves under the robot's control too, on the
-// same arena: can some run from the start meet every goal of both players infinitely
-// often? W = nu Z. AND_g mu Y. pre((J_g & Z') | Y') with an existential pre. With every
-// variable the robot's, `all` asks this of every start, `env-all-sys-exists` of one.
 bool cooperatively_satisfiable(const Arena& a, InitSemantics init) {
     std::vector<const Bitset*> goals;
     for (const auto& g : a.env_goals) goals.push_back(&g);
     for (const auto& g : a.sys_goals) goals.push_back(&g);
-    Bitset z(a.num_states(), true);
-    for (bool changed = true; changed;) {
-        changed = false;
-        for (const Bitset* g : goals) {
-            Bitset y = reach_goal(a, *g, z);
-            y &= z;
-            if (y == z) continue;
-            z = std::move(y);
-            changed = true;
-        }
-    }
+    const Bitset z = fair_reachable(a, goals);
     const auto& starts = a.init_group_states;
     auto in_z = [&](uint32_t s) { return z.test(s); };
     return init == InitSemantics::All ? std::all_of(starts.begin(), starts.end(), in_z)
@@ -178,7 +146,9 @@ void explain_vacuity(const Gr1Spec& spec, const Arena& a, InitSemantics init, Di
     g.sys.assign(1, Bitset(a.num_edges()));  // the robot aims only at breaking the assumptions
     if (!wins(a, g, init, budget)) return;
     d.vacuous = true;
-    const Bitset keepable = env_can_keep_its_goals(a);
+    std::vector<const Bitset*> env_goals;
+    for (const auto& goal : a.env_goals) env_goals.push_back(&goal);
+    const Bitset keepable = fair_reachable(a, env_goals);
     bool from_start = true;
     for (const uint32_t s : a.init_group_states) from_start = from_start && keepable.test(s);
     (void)spec;
