@@ -253,6 +253,21 @@ TEST(LtlmopRegionsFile, HoleEdgesCountForAdjacency) {
     EXPECT_EQ(f.regions[1].color, (std::array<uint8_t, 3>{128, 128, 128}));  // no colour given
 }
 
+TEST(LtlmopRegionsFile, FindIgnoresCase) {
+    const std::string text = R"(Regions:
+[{"name": "Yard", "type": "rect", "position": [0, 0], "size": [10, 10]},
+ {"name": "shed", "type": "rect", "position": [10, 0], "size": [10, 10]}]
+)";
+    const RegionsFile f = parse_regions_file(text, "m.regions");
+    EXPECT_EQ(f.find("yard"), 0u);
+    EXPECT_EQ(f.find("SHED"), 1u);
+    EXPECT_EQ(f.find("she"), std::nullopt);
+    RegionsFile by_hand = f;  // regions added after parsing are still found
+    by_hand.regions.push_back(f.regions[0]);
+    by_hand.regions.back().name = "Porch";
+    EXPECT_EQ(by_hand.find("porch"), 2u);
+}
+
 TEST(LtlmopRegionsFile, SharedFloorplanAdjacency) {
     GR1X_REQUIRE_SHARED();
     const std::string path = test::shared_path("examples/ltlmop/firefighting/floorplan.regions");

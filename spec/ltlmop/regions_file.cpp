@@ -5,7 +5,12 @@
 namespace gr1x::ltlmop {
 
 std::optional<uint32_t> RegionsFile::find(std::string_view name) const {
-    for (size_t i = 0; i < regions.size(); ++i)
+    if (by_lower_name.size() == regions.size()) {
+        const auto it = by_lower_name.find(lower(name));
+        if (it == by_lower_name.end()) return std::nullopt;
+        return it->second;
+    }
+    for (size_t i = 0; i < regions.size(); ++i)  // built by hand, without the index
         if (iequals(regions[i].name, name)) return static_cast<uint32_t>(i);
     return std::nullopt;
 }
@@ -33,12 +38,13 @@ uint32_t region_named(const RegionsFile& f, const Field& field, uint32_t line, s
         near.empty() ? "the regions of this file are listed under 'Regions:'" : "did you mean '" + near + "'?");
 }
 
-void check_unique_names(const RegionsFile& f) {
+// Fills the index of names, checking that no two regions share a name.
+void index_names(RegionsFile& f) {
+    f.by_lower_name.reserve(f.regions.size());
     for (size_t i = 0; i < f.regions.size(); ++i)
-        for (size_t j = 0; j < i; ++j)
-            if (iequals(f.regions[i].name, f.regions[j].name))
-                throw SourceError(f.regions[i].pos, "region '" + printable(f.regions[i].name) + "' is defined twice",
-                                  "region names are compared without regard to case");
+        if (!f.by_lower_name.emplace(lower(f.regions[i].name), static_cast<uint32_t>(i)).second)
+            throw SourceError(f.regions[i].pos, "region '" + printable(f.regions[i].name) + "' is defined twice",
+                              "region names are compared without regard to case");
 }
 
 double coordinate(const Field& field, const std::string& path, uint32_t line) {
@@ -103,7 +109,7 @@ RegionsFile parse_regions_file(std::string_view text, const std::string& path) {
     f.regions_line = regions->line;
     const bool json = !regions->data.empty() && regions->data.front().text.starts_with('[');
     f.regions = json ? read_json_regions(*regions, path) : read_legacy_regions(*regions, path);
-    check_unique_names(f);
+    index_names(f);
     read_obstacles(file.find_header("Obstacles"), f);
     check_calibration(file.find_header("CalibrationPoints"), f);
     if (const Header* t = file.find_header("Transitions")) {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "spec/ltlmop/section_file.h"
@@ -38,6 +39,8 @@ struct RegionsFile {
     bool has_transitions = false;      // a Transitions header with at least one line
     std::vector<Transition> transitions;
     uint32_t regions_line = 0;  // the `Regions:` header line
+    // Each region by its lower-case name (set by parse_regions_file): find() in constant time.
+    std::unordered_map<std::string, uint32_t> by_lower_name;
 
     // The region called `name`, compared case-insensitively as LTLMoP does.
     [[nodiscard]] std::optional<uint32_t> find(std::string_view name) const;
