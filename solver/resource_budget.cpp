@@ -1,5 +1,6 @@
 #include "solver/resource_budget.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace gr1x {
@@ -21,8 +22,12 @@ std::string byte_size(uint64_t bytes) {
     char text[32];
     if (u == 0)
         std::snprintf(text, sizeof text, "%llu bytes", static_cast<unsigned long long>(bytes));
-    else
-        std::snprintf(text, sizeof text, v < 10 ? "%.1f %s" : "%.0f %s", v, units[u]);
+    else  // a whole number as it is, else three significant digits (64 MiB, 64.2 MiB, 1.50 GiB)
+        std::snprintf(text, sizeof text,
+                      v == std::floor(v) || v >= 100 ? "%.0f %s"
+                      : v < 10                       ? "%.2f %s"
+                                                     : "%.1f %s",
+                      v, units[u]);
     return text;
 }
 

@@ -69,7 +69,7 @@ private:
     uint64_t held_ = 0;
 };
 
-// "1.5 MiB", "320 KiB", "12 GiB" (for the messages of the limits).
+// "1.50 MiB", "64.2 MiB", "320 KiB", "12 GiB" (for the messages of the limits).
 std::string byte_size(uint64_t bytes);
 
 }  // namespace gr1x

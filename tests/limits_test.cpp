@@ -98,6 +98,19 @@ TEST(Limits, ATimeoutStopsTheArenaWithExit3) {
     }
 }
 
+// The fuzzing reproducer (1,818 states, 3.3 M moves; --max-memory 64M did not hold while the
+// edges were listed), scaled up: 10,000 states, every one with 10,000 moves (100 M edges).
+TEST(Limits, AMemoryLimitHoldsWhileTheEdgesAreListed) {
+    const std::string spec =
+        write_temp("edges.structuredslugs", "[INPUT]\na:0...99\n[OUTPUT]\nb:0...99\n[SYS_LIVENESS]\nb = a\n");
+    for (const std::string command : {"check", "synth", "explain"}) {
+        const Outcome r = gr1x(command + " -q --max-memory 64M " + spec);
+        EXPECT_EQ(r.result.exit_code, 3) << command << ": " << r.result.output;
+        EXPECT_NE(r.result.output.find("beyond --max-memory 64 MiB"), std::string::npos) << r.result.output;
+        EXPECT_NE(r.result.output.find("while building the arena, after"), std::string::npos) << r.result.output;
+    }
+}
+
 // x:2147483647...2147483647 overflowed the move search (UBSan; then unbounded memory).
 TEST(Limits, AnIntegerAtInt32MaxIsSolved) {
     const std::string structured =

@@ -212,8 +212,9 @@ TEST(ResourceBudget, EachLimitSaysWhereAndHowFar) {
     } catch (const ResourceLimit& e) {
         EXPECT_EQ(std::string(e.what()), "--timeout 2.5 s reached in the arena");
     }
-    EXPECT_EQ(byte_size(1536), "1.5 KiB");
-    EXPECT_EQ(byte_size(uint64_t{8} << 30), "8.0 GiB");
+    EXPECT_EQ(byte_size(1536), "1.50 KiB");
+    EXPECT_EQ(byte_size(uint64_t{8} << 30), "8 GiB");
+    EXPECT_EQ(byte_size((uint64_t{64} << 20) + (uint64_t{200} << 10)), "64.2 MiB");  // not "64", as the limit
     EXPECT_EQ(byte_size(uint64_t{100} << 20), "100 MiB");
 }
 
