@@ -19,6 +19,16 @@ std::vector<uint32_t> Workspace::neighbours(uint32_t r) const {
     return out;
 }
 
+std::vector<std::vector<uint32_t>> Workspace::neighbour_lists() const {
+    std::vector<std::vector<uint32_t>> out(regions.size());
+    for (const auto& [a, b] : adjacent) {
+        out[a].push_back(b);
+        out[b].push_back(a);
+    }
+    for (auto& list : out) std::sort(list.begin(), list.end());
+    return out;
+}
+
 int32_t Workspace::find(const std::string& name) const {
     for (size_t i = 0; i < regions.size(); ++i)
         if (regions[i].name == name) return static_cast<int32_t>(i);

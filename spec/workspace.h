@@ -1,13 +1,12 @@
 // The robot's workspace: named regions with their polygons and which regions touch.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace gr1x {
 
@@ -25,6 +24,8 @@ struct Workspace {
 
     [[nodiscard]] bool are_adjacent(uint32_t a, uint32_t b) const;
     [[nodiscard]] std::vector<uint32_t> neighbours(uint32_t r) const;
+    // neighbours(r) of every region r, in one pass over `adjacent`.
+    [[nodiscard]] std::vector<std::vector<uint32_t>> neighbour_lists() const;
     [[nodiscard]] int32_t find(const std::string& name) const;  // -1 when absent
 };
 

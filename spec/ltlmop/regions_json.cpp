@@ -1,4 +1,5 @@
 // The current Regions format: a JSON array of region objects (docs/LTLMOP.md 1.3).
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -119,12 +120,25 @@ std::vector<size_t> element_offsets(std::string_view text) {
 }
 
 // The position of byte `offset` of the joined data lines (each followed by '\n').
-SourcePos data_position(const Header& h, const std::string& path, size_t offset) {
+// Where each data line of `h` starts in the text that joins them, each ended by one '\n'.
+std::vector<size_t> line_starts(const Header& h) {
+    std::vector<size_t> starts;
     size_t start = 0;
     for (const auto& d : h.data) {
-        if (offset <= start + d.text.size())
-            return SourcePos{path, d.line, static_cast<uint32_t>(offset - start + 1 + d.indent)};
+        starts.push_back(start);
         start += d.text.size() + 1;
+    }
+    return starts;
+}
+
+// The file position of `offset` in that text (a line's '\n' counts as its last column).
+SourcePos data_position(const Header& h, const std::vector<size_t>& starts, const std::string& path, size_t offset) {
+    const auto next = std::upper_bound(starts.begin(), starts.end(), offset);
+    if (next != starts.begin()) {
+        const auto k = static_cast<size_t>(next - starts.begin()) - 1;
+        const auto& d = h.data[k];
+        if (offset <= starts[k] + d.text.size())
+            return SourcePos{path, d.line, static_cast<uint32_t>(offset - starts[k] + 1 + d.indent)};
     }
     return SourcePos{path, h.data.empty() ? h.line : h.data.back().line, 0};
 }
@@ -134,7 +148,8 @@ SourcePos data_position(const Header& h, const std::string& path, size_t offset)
 std::vector<RegionShape> read_json_regions(const Header& h, const std::string& path) {
     std::string text;
     for (const auto& d : h.data) text += d.text + "\n";
-    const auto at = [&](size_t offset) { return data_position(h, path, offset); };
+    const std::vector<size_t> starts = line_starts(h);
+    const auto at = [&](size_t offset) { return data_position(h, starts, path, offset); };
     const json doc =
         parse_json(text, "the Regions data", at, "the region list must be one JSON array of region objects");
     if (!doc.is_array()) throw SourceError(at(text.find_first_not_of(" \t\n\r")), "the Regions JSON must be an array");

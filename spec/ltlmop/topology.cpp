@@ -65,9 +65,8 @@ std::vector<std::pair<uint32_t, uint32_t>> from_transitions(const RegionsFile& m
 }
 
 // "from porch the robot may stay or move to living, kitchen"
-std::string describe(const Workspace& ws, uint32_t r) {
+std::string describe(const Workspace& ws, uint32_t r, const std::vector<uint32_t>& ns) {
     std::string s = "from " + ws.regions[r].name + " the robot may stay";
-    const auto ns = ws.neighbours(r);
     for (size_t k = 0; k < ns.size(); ++k) s += (k == 0 ? " or move to " : ", ") + ws.regions[ns[k]].name;
     return s;
 }
@@ -92,15 +91,15 @@ Workspace make_workspace(const RegionsFile& map, const RobotRegions& robot, uint
 std::vector<Conjunct> topology_conjuncts(const Workspace& ws, const RegionsFile& map, const RobotRegions& robot) {
     std::vector<Conjunct> out;
     const uint32_t loc = ws.location_var;
+    const auto neighbours = ws.neighbour_lists();
     for (uint32_t r = 0; r < ws.regions.size(); ++r) {
         std::vector<Formula> moves{Formula::equals({loc, true}, static_cast<int32_t>(r))};
-        for (const uint32_t n : ws.neighbours(r))
-            moves.push_back(Formula::equals({loc, true}, static_cast<int32_t>(n)));
+        for (const uint32_t n : neighbours[r]) moves.push_back(Formula::equals({loc, true}, static_cast<int32_t>(n)));
         Provenance p;
         p.part = Part::SysTrans;
         p.origin = Origin::Topology;
         p.pos = map.regions[robot.file_index[r]].pos;
-        p.sentence = describe(ws, r);
+        p.sentence = describe(ws, r, neighbours[r]);
         p.region = ws.regions[r].name;
         out.push_back(Conjunct{
             Formula::implies(Formula::equals({loc, false}, static_cast<int32_t>(r)), Formula::disj(std::move(moves))),
