@@ -114,9 +114,10 @@ bool RealizabilityOracle::focus(const std::vector<bool>& asked, uint64_t max_sta
     }
     try {
         ++arena_builds_;
-        labelled_.emplace(
-            base, std::move(d),
-            ArenaLimits{std::min(max_states, options_.max_states), options_.max_memory_bytes, options_.progress});
+        ArenaOptions arena;
+        arena.limits = {std::min(max_states, options_.max_states), options_.max_memory_bytes, options_.deadline};
+        arena.progress = options_.progress;
+        labelled_.emplace(base, std::move(d), arena);
     } catch (const ResourceLimit&) {
         label_group_.clear();
         return false;

@@ -50,13 +50,13 @@ Bitset reindex(const Bitset& bits, const std::vector<uint32_t>& kept) {
 
 }  // namespace
 
-LabelledArena::LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, const ArenaLimits& limits)
+LabelledArena::LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, const ArenaOptions& options)
     : droppable_(std::move(droppable)), num_goals_(static_cast<uint32_t>(spec.part(Part::SysGoals).size())) {
     for (const uint32_t g : droppable_.sys_goals)
         if (g >= num_goals_) throw std::out_of_range("LabelledArena: unknown system goal");
     const auto trans = compile(spec, Part::SysTrans, droppable_.sys_trans);
     const auto init = compile(spec, Part::SysInit, droppable_.sys_init);
-    base_ = build_arena(without(spec, droppable_), limits);
+    base_ = build_arena(without(spec, droppable_), options);
     const uint32_t n = base_.num_vars;
     satisfies_.assign(trans.size(), Bitset(base_.num_edges()));
     init_satisfies_.assign(init.size(), Bitset(base_.num_states()));

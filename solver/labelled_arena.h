@@ -36,7 +36,7 @@ struct KeptConjuncts {
 class LabelledArena {
 public:
     // Throws ResourceLimit when a limit is reached, std::out_of_range on an unknown index.
-    LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, const ArenaLimits& limits);
+    LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, const ArenaOptions& options);
 
     // The arena of the spec keeping, of the droppable conjuncts, exactly those of `keep`
     // (every other conjunct of the spec is kept). Throws std::invalid_argument when `keep`

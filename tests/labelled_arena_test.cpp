@@ -60,12 +60,12 @@ TEST(LabelledArena, EverySubsetIsTheArenaAndTheVerdictOfTheRestrictedSpec) {
         const Family f = family_of(test::random_spec(seed, {}));
         if (f.groups.empty() || f.groups.size() > 6) continue;
         ++families;
-        const LabelledArena labelled(f.spec, f.droppable, ArenaLimits{});
+        const LabelledArena labelled(f.spec, f.droppable, ArenaOptions{});
         for (uint32_t bits = 0; bits < (1U << f.groups.size()); ++bits) {
             std::vector<bool> keep;
             const KeptConjuncts k = kept_of(f, bits, keep);
             const Gr1Spec restricted = restrict_guarantees(f.spec, f.groups, keep);
-            const Arena direct = build_arena(restricted, ArenaLimits{});
+            const Arena direct = build_arena(restricted, ArenaOptions{});
             const Arena filtered = labelled.restrict(k);
             ASSERT_EQ(filtered.num_states(), direct.num_states()) << "seed " << seed << " subset " << bits;
             EXPECT_EQ(filtered.num_edges(), direct.num_edges()) << "seed " << seed << " subset " << bits;
@@ -96,7 +96,7 @@ TEST(LabelledArena, EverySubsetIsTheArenaAndTheVerdictOfTheRestrictedSpec) {
 
 TEST(LabelledArena, RejectsFlagsThatDoNotMatch) {
     const Family f = family_of(test::random_spec(3, {}));
-    const LabelledArena labelled(f.spec, f.droppable, ArenaLimits{});
+    const LabelledArena labelled(f.spec, f.droppable, ArenaOptions{});
     KeptConjuncts k;
     k.sys_trans.assign(f.droppable.sys_trans.size() + 1, true);
     k.sys_init.assign(f.droppable.sys_init.size(), true);
@@ -104,12 +104,13 @@ TEST(LabelledArena, RejectsFlagsThatDoNotMatch) {
     EXPECT_THROW((void)labelled.restrict(k), std::invalid_argument);
     DroppableConjuncts bad = f.droppable;
     bad.sys_goals.push_back(static_cast<uint32_t>(f.spec.part(Part::SysGoals).size()));
-    EXPECT_THROW(LabelledArena(f.spec, bad, ArenaLimits{}), std::out_of_range);
+    EXPECT_THROW(LabelledArena(f.spec, bad, ArenaOptions{}), std::out_of_range);
 }
 
 TEST(LabelledArena, ALimitStopsTheBuild) {
     const Family f = family_of(test::random_spec(5, {}));
-    EXPECT_THROW(LabelledArena(f.spec, f.droppable, ArenaLimits{1, 1ULL << 30, {}}), ResourceLimit);
+    EXPECT_THROW(LabelledArena(f.spec, f.droppable, ArenaOptions{ResourceLimits{1, 1ULL << 30, {}}, {}}),
+                 ResourceLimit);
 }
 
 }  // namespace
