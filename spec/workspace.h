@@ -54,6 +54,8 @@ struct Workspace {
 
     [[nodiscard]] bool are_adjacent(uint32_t a, uint32_t b) const;
     [[nodiscard]] std::vector<uint32_t> neighbours(uint32_t piece) const;
+    // neighbours(p) of every piece p, in one pass over `adjacent`.
+    [[nodiscard]] std::vector<std::vector<uint32_t>> neighbour_lists() const;
     // The piece labelled `label`, or -1.
     [[nodiscard]] int32_t find(const std::string& label) const;
     // The region called `name`, or -1.
