@@ -40,7 +40,9 @@ nlohmann::json spec_json(const Gr1Spec& spec) {
                             {"column", pr.pos.column},
                             {"sentence", pr.sentence},
                             {"index", pr.index},
-                            {"region", pr.region}});
+                            {"region", pr.region},
+                            {"name", pr.name},
+                            {"via", pr.via}});
         }
         parts[std::string(part_name(p))] = list;
     }
@@ -77,6 +79,7 @@ void print_text(const Gr1Spec& spec) {
             const auto& pr = c.provenance;
             std::cout << "  " << provenance_tag(spec, pr) << " " << to_string(c.formula, spec.variables);
             if (pr.origin == Origin::User && !pr.sentence.empty()) std::cout << "    # " << pr.sentence;
+            if (!pr.via.empty()) std::cout << "    # via " << pr.via;
             std::cout << "\n";
         }
     }

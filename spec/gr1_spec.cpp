@@ -44,6 +44,7 @@ std::string_view input_format_name(InputFormat f) {
         case InputFormat::Ltlmop: return "ltlmop";
         case InputFormat::StructuredSlugs: return "structuredslugs";
         case InputFormat::Slugsin: return "slugsin";
+        case InputFormat::Spectra: return "spectra";
     }
     return "?";
 }

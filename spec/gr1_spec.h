@@ -18,7 +18,7 @@
 namespace gr1x {
 
 enum class Part : uint8_t { EnvInit, SysInit, EnvTrans, SysTrans, EnvGoals, SysGoals };
-inline constexpr std::array<Part, 6> kAllParts{Part::EnvInit, Part::SysInit, Part::EnvTrans,
+inline constexpr std::array<Part, 6> kAllParts{Part::EnvInit,  Part::SysInit,  Part::EnvTrans,
                                                Part::SysTrans, Part::EnvGoals, Part::SysGoals};
 // "env_init", "sys_init", "env_trans", "sys_trans", "env_goals", "sys_goals".
 std::string_view part_name(Part p);
@@ -37,10 +37,12 @@ std::string_view origin_name(Origin o);  // "user", "topology", "generated"
 struct Provenance {
     Part part = Part::SysTrans;
     Origin origin = Origin::User;
-    SourcePos pos;          // file, line (LTLMoP: line inside the Spec block), column
-    std::string sentence;   // the text the user wrote (the whole sentence or formula line)
-    uint32_t index = 0;     // index of this conjunct among those its sentence produced
-    std::string region;     // Topology: the region the conjunct is about
+    SourcePos pos;         // file, line (LTLMoP: line inside the Spec block), column
+    std::string sentence;  // the text the user wrote (the whole sentence or formula line)
+    uint32_t index = 0;    // index of this conjunct among those its sentence produced
+    std::string region;    // Topology: the region the conjunct is about
+    std::string name;      // Spectra: the name of its asm/gar ("" when unnamed)
+    std::string via;       // Spectra: the instance that produced it ("pattern p (file:line)", "monitor m", ...)
 };
 
 struct Conjunct {
@@ -54,8 +56,8 @@ enum class InitSemantics : uint8_t {
 };
 std::string_view init_semantics_name(InitSemantics s);  // "all", "env-all-sys-exists"
 
-enum class InputFormat : uint8_t { Ltlmop, StructuredSlugs, Slugsin };
-std::string_view input_format_name(InputFormat f);  // "ltlmop", "structuredslugs", "slugsin"
+enum class InputFormat : uint8_t { Ltlmop, StructuredSlugs, Slugsin, Spectra };
+std::string_view input_format_name(InputFormat f);  // "ltlmop", "structuredslugs", "slugsin", "spectra"
 
 struct Gr1Spec {
     std::vector<Variable> variables;  // declaration order; indices are VarRef::var

@@ -8,7 +8,7 @@
 
 namespace gr1x {
 
-// .spec -> LTLMoP, .structuredslugs -> structuredslugs, .slugsin -> slugsin.
+// .spec -> LTLMoP, .structuredslugs -> structuredslugs, .slugsin -> slugsin, .spectra -> Spectra.
 // The result is validated (see validate()). Throws SourceError.
 Gr1Spec load_spec(const std::string& path);
 

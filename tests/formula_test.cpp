@@ -65,7 +65,7 @@ TEST(Formula, Evaluates) {
 Gr1Spec spec_with(Part part, Formula f) {
     Gr1Spec s;
     for (auto& v : vars()) s.add_variable(std::move(v));
-    Provenance p{part, Origin::User, SourcePos{"v.spec", 4, 9}, "the sentence", 0, {}};
+    Provenance p{part, Origin::User, SourcePos{"v.spec", 4, 9}, "the sentence", 0, {}, {}, {}};
     s.part(part).push_back(Conjunct{std::move(f), std::move(p)});
     return s;
 }

@@ -176,7 +176,7 @@ Gr1Spec hand_made() {
     const Formula a = Formula::atom({0});
     const Formula b = Formula::atom({2});
     const auto add = [&](Part p, Formula f, std::string sentence) {
-        Provenance prov{p, Origin::User, SourcePos{"hand.spec", 7, 0}, std::move(sentence), 0, {}};
+        Provenance prov{p, Origin::User, SourcePos{"hand.spec", 7, 0}, std::move(sentence), 0, {}, {}, {}};
         s.part(p).push_back(Conjunct{std::move(f), std::move(prov)});
     };
     add(Part::SysTrans, Formula::equals({1, true}, 1), "go to deck");

@@ -63,7 +63,7 @@ std::string provenance_comment(const Gr1Spec& spec, const Conjunct& c, std::stri
     std::string text;
     if (p.origin != Origin::User)
         text = std::string(origin_name(p.origin)) + (p.region.empty() ? "" : " (" + p.region + ")");
-    if (spec.format == InputFormat::Ltlmop && !p.sentence.empty())
+    if ((spec.format == InputFormat::Ltlmop || spec.format == InputFormat::Spectra) && !p.sentence.empty())
         text += (text.empty() ? "" : ": ") + p.pos.to_string() + ": " + one_line(p.sentence);
     if (text.empty() || text == last) return {};
     last = text;
