@@ -35,13 +35,14 @@ uint64_t parse_bytes(const std::string& text) {
 }  // namespace
 
 void add_common_options(CLI::App& cmd, CommonOptions& o, bool solving) {
-    cmd.add_option("FILE", o.file, "specification: LTLMoP .spec, .structuredslugs or .slugsin")
+    cmd.add_option("FILE", o.file, "specification: LTLMoP .spec, .structuredslugs, .slugsin or Spectra .spectra")
         ->required();  // a missing file is an input error (exit 2), reported by the reader
     cmd.add_flag("--json", o.json, "machine-readable output on stdout");
-    cmd.add_option("--init", o.init,
-                   "initial-condition semantics: all (LTLMoP; every start allowed by both initial conditions must "
-                   "win) or env-all-sys-exists (slugs; for every allowed input some allowed output wins); default: "
-                   "the input format's")
+    cmd.add_option(
+           "--init", o.init,
+           "initial-condition semantics: all (LTLMoP; every start allowed by both initial conditions must "
+           "win) or env-all-sys-exists (slugs, Spectra; for every allowed input some allowed output wins); default: "
+           "the input format's")
         ->check(CLI::IsMember({"all", "env-all-sys-exists"}));
     if (!solving) return;
     cmd.add_flag("--quiet,-q", o.quiet, "no progress lines on stderr");

@@ -73,6 +73,23 @@ std::string lines_text(const std::vector<uint32_t>& lines) {
     return (lines.size() == 1 ? "line " : "lines ") + join(xs, ", ");
 }
 
+// "lines 12, 30" for the guarantees of a core, with their names when they have some (Spectra's
+// asm/gar names): "lines 12 (initialState), 30".
+std::string groups_text(const Gr1Spec& spec, const std::vector<GroupRef>& groups) {
+    std::map<uint32_t, std::vector<std::string>> lines;
+    for (const GroupRef& g : groups) {
+        const Provenance& p = spec.part(g.part)[g.index].provenance;
+        if (p.pos.line == 0) continue;
+        auto& names = lines[p.pos.line];
+        if (!p.name.empty() && std::find(names.begin(), names.end(), p.name) == names.end()) names.push_back(p.name);
+    }
+    if (lines.empty()) return "no sentence";
+    std::vector<std::string> xs;
+    for (const auto& [line, names] : lines)
+        xs.push_back(std::to_string(line) + (names.empty() ? "" : " (" + join(names, ", ") + ")"));
+    return (lines.size() == 1 ? "line " : "lines ") + join(xs, ", ");
+}
+
 // "in porch, with radio" for a state; the sensors that are on for an input.
 std::string situation(const Gr1Spec& spec, const Valuation& v, Player who) {
     std::string where;
@@ -174,23 +191,14 @@ std::string text_report(const Gr1Spec& spec, const Explanation& e, bool colour) 
     out << (e.verified ? ", verified by realizability" : ", NOT verified") << " (" << e.sat_calls << " SAT calls, "
         << e.verify_checks << " realizability checks).\n";
     if (e.minimal) {
-        const CoreSet m = core_of(e.minimal->core);
-        std::vector<uint32_t> lines = lines_of(spec, Part::SysTrans, m.safety);
-        for (const uint32_t l : lines_of(spec, Part::SysGoals, m.goals)) lines.push_back(l);
-        std::sort(lines.begin(), lines.end());
-        out << "Realizability-minimal core (" << method_name(e.minimal->method) << "): " << lines_text(lines) << " ("
-            << checks_text(e.minimal->realizability_checks) << "; a plain deletion over all guarantees needs "
-            << e.minimal->plain_deletion_checks << ").\n";
+        out << "Realizability-minimal core (" << method_name(e.minimal->method)
+            << "): " << groups_text(spec, e.minimal->core) << " (" << checks_text(e.minimal->realizability_checks)
+            << "; a plain deletion over all guarantees needs " << e.minimal->plain_deletion_checks << ").\n";
     }
     if (e.all_cores) {
         out << (e.all_cores->complete ? "Every minimal core" : "The first minimal cores (the bound stopped the search)")
             << " (" << e.all_cores->cores.size() << ", " << checks_text(e.all_cores->realizability_checks) << "):\n";
-        for (const auto& core : e.all_cores->cores) {
-            std::vector<uint32_t> lines;
-            for (const GroupRef& g : core) lines.push_back(spec.part(g.part)[g.index].provenance.pos.line);
-            std::sort(lines.begin(), lines.end());
-            out << "  " << lines_text(lines) << "\n";
-        }
+        for (const auto& core : e.all_cores->cores) out << "  " << groups_text(spec, core) << "\n";
     }
     if (e.coarse)
         out << "The earlier method would highlight " << lines_text(lines_of(spec, Part::SysTrans, e.coarse->safety))
@@ -238,23 +246,25 @@ nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e) {
                      {"witness", witness(spec, e)},
                      {"notes", e.notes}};
     }
+    // A core given as guarantee groups: every group (initial conditions too), with its name when it has one.
+    auto group_sentences = [&](const std::vector<GroupRef>& core) {
+        nlohmann::json list = nlohmann::json::array();
+        for (const GroupRef& g : core) {
+            const auto& p = spec.part(g.part)[g.index].provenance;
+            list.push_back({{"line", p.pos.line}, {"text", p.sentence}, {"part", part_name(g.part)}});
+            if (!p.name.empty()) list.back()["name"] = p.name;
+        }
+        return list;
+    };
     if (e.minimal) {
-        const CoreSet m = core_of(e.minimal->core);
-        j["minimal_core"] = {{"sentences", sentences(m)},
+        j["minimal_core"] = {{"sentences", group_sentences(e.minimal->core)},
                              {"method", method_name(e.minimal->method)},
                              {"realizability_checks", e.minimal->realizability_checks},
                              {"plain_deletion_checks", e.minimal->plain_deletion_checks}};
     }
     if (e.all_cores) {
         nlohmann::json cores = nlohmann::json::array();
-        for (const auto& core : e.all_cores->cores) {
-            nlohmann::json list = nlohmann::json::array();
-            for (const GroupRef& g : core) {
-                const auto& p = spec.part(g.part)[g.index].provenance;
-                list.push_back({{"line", p.pos.line}, {"text", p.sentence}, {"part", part_name(g.part)}});
-            }
-            cores.push_back({{"sentences", list}});
-        }
+        for (const auto& core : e.all_cores->cores) cores.push_back({{"sentences", group_sentences(core)}});
         j["all_cores"] = {{"cores", cores},
                           {"complete", e.all_cores->complete},
                           {"realizability_checks", e.all_cores->realizability_checks}};
