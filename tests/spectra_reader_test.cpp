@@ -361,6 +361,12 @@ constexpr Bad kBad[] = {
     {"module M\n env Int(0..1)[2] x;\n gar G x.min = 0;\n", "3:8", "Spectra's .min is not supported"},
     {"module M\n", "2:1", "the module declares nothing"},
     {"env boolean a;\n", "1:1", "expected 'module'"},
+    {"module M\n env boolean a;\n predicate p(boolean x): p(x);\n gar G p(a);\n", "3:26",
+     "the predicate 'p' calls itself"},
+    {"module M\n env boolean a;\n predicate p(boolean x): q(x);\n predicate q(boolean x): !p(x);\n gar G p(a);\n",
+     "4:26", "calls itself"},
+    {"module M\n env boolean[65537] a;\n", "2:6", "an array of more than 65536 elements"},
+    {"module M\n env boolean[100000][100000] a;\n", "2:6", "an array of more than 65536 elements"},
 };
 
 TEST(SpectraReader, ErrorsNameTheProblemAndItsPosition) {
@@ -371,6 +377,29 @@ TEST(SpectraReader, ErrorsNameTheProblemAndItsPosition) {
         const std::string where = std::to_string(e.pos().line) + ":" + std::to_string(e.pos().column);
         EXPECT_EQ(where, b.where) << e.what();
     }
+}
+
+// Input nested beyond what the recursive parser and translator take is an error at its
+// position, not a stack overflow; a long chain of & or | is one level.
+TEST(SpectraReader, DeepNestingIsAnErrorAndLongChainsAreRead) {
+    const auto repeated = [](const std::string& s, int n) {
+        std::string out;
+        for (int k = 0; k < n; ++k) out += s;
+        return out;
+    };
+    const std::string head = "module M\n sys boolean a;\n gar G ";
+    const std::vector<std::string> deep = {
+        repeated("(", 20'000) + "a" + repeated(")", 20'000),     repeated("!", 20'000) + "a",
+        repeated("PREV(", 10'000) + "a" + repeated(")", 10'000), repeated("a -> ", 20'000) + "a",
+        repeated("next(", 10'000) + "a" + repeated(")", 10'000), repeated("a <-> ", 20'000) + "a"};
+    for (const std::string& d : deep) {
+        const SourceError e = error_of(head + d + ";\n");
+        EXPECT_NE(std::string(e.what()).find("nested too deeply"), std::string::npos) << e.what();
+        EXPECT_EQ(e.pos().line, 3u);
+    }
+    const Gr1Spec chains = parse(head + repeated("a & ", 5'000) + "a;\n gar G " + repeated("a | ", 5'000) + "!a;\n");
+    EXPECT_EQ(chains.part(Part::SysTrans).size(), 2u);
+    EXPECT_TRUE(solve(chains).realizable);
 }
 
 TEST(SpectraReader, ErrorsInImportedFilesNameThatFile) {

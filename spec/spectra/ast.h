@@ -47,7 +47,8 @@ struct Expr {
     std::string name;
     int64_t value = 0;
     CmpOp cmp = CmpOp::Eq;
-    std::vector<Expr> args;
+    std::vector<Expr> args;                // And/Or: two or more operands; other operators: their operands in order
+    uint32_t depth = 1;                    // 1 + the deepest operand's depth
     std::shared_ptr<const TypeSpec> type;  // Quantifier: the domain
     uint32_t first_token = 0;              // the tokens [first_token, end_token) of the module
     uint32_t end_token = 0;

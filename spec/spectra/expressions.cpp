@@ -56,6 +56,16 @@ void flatten(const Value& v, std::vector<const Value*>& out) {
 
 }  // namespace
 
+Translator::Deeper::Deeper(Translator& t, const Expr& e) : t_(t) {
+    if (++t_.depth_ <= kMaxEvalDepth) return;
+    for (const std::string* p : t_.expanding_)
+        if (std::count_if(t_.expanding_.begin(), t_.expanding_.end(), [&](const std::string* q) { return *q == *p; }) >
+            1)
+            throw SourceError(e.pos, "the predicate '" + *p + "' calls itself");
+    throw SourceError(e.pos, "the expression is nested too deeply once its predicates are expanded (more than " +
+                                 std::to_string(kMaxEvalDepth) + " levels)");
+}
+
 Formula Translator::eval_bool(const Expr& e, const Scope& s, bool next) {
     const Value v = eval(e, s, next);
     if (v.kind != Value::Kind::Bool) throw SourceError(e.pos, "expected a Boolean expression, found " + kind_name(v));
@@ -63,6 +73,8 @@ Formula Translator::eval_bool(const Expr& e, const Scope& s, bool next) {
 }
 
 Value Translator::eval(const Expr& e, const Scope& s, bool next) {
+    // Predicates are expanded where they are used: their bodies nest inside the use.
+    const Deeper deeper(*this, e);
     switch (e.kind) {
         case ExprKind::Bool: return Value::boolean(Formula::constant(e.value != 0));
         case ExprKind::Int: return Value::integer(IntTerm::constant(e.value));
@@ -74,8 +86,13 @@ Value Translator::eval(const Expr& e, const Scope& s, bool next) {
             return eval(e.args[0], s, true);
         case ExprKind::Past: return eval_past(e, s, next);
         case ExprKind::Not: return Value::boolean(!eval_bool(e.args[0], s, next));
-        case ExprKind::And: return Value::boolean(eval_bool(e.args[0], s, next) & eval_bool(e.args[1], s, next));
-        case ExprKind::Or: return Value::boolean(eval_bool(e.args[0], s, next) | eval_bool(e.args[1], s, next));
+        case ExprKind::And:
+        case ExprKind::Or: {
+            std::vector<Formula> fs;
+            for (const Expr& a : e.args) fs.push_back(eval_bool(a, s, next));
+            return Value::boolean(e.kind == ExprKind::And ? Formula::conj(std::move(fs))
+                                                          : Formula::disj(std::move(fs)));
+        }
         case ExprKind::Xor:
             return Value::boolean(Formula::exclusive_or(eval_bool(e.args[0], s, next), eval_bool(e.args[1], s, next)));
         case ExprKind::Implies:
@@ -234,7 +251,10 @@ Value Translator::eval_call(const Expr& e, const Scope& s, bool next) {
         b.scope = &s;
         ps.names[p.params[k].name] = b;
     }
-    return eval(p.body, ps, next);
+    expanding_.push_back(&p.name);
+    Value v = eval(p.body, ps, next);
+    expanding_.pop_back();
+    return v;
 }
 
 Value Translator::eval_index(const Expr& e, const Scope& s, bool next) {

@@ -37,6 +37,10 @@ std::optional<Temporal> temporal_of(std::string_view w, bool justice_allowed) {
     return std::nullopt;
 }
 
+// Bounds that keep the parser's and the translator's recursion within the stack.
+constexpr uint32_t kMaxNesting = 200;  // brackets, prefix operators and right-nested '->' around one operand
+constexpr uint32_t kMaxDepth = 500;    // operator levels of one expression (a chain of & or | is one level)
+
 class Parser {
 public:
     Parser(Module& m) : m_(m), t_(m.tokens) {}
@@ -419,7 +423,32 @@ private:
     }
     Expr finish(Expr e) const {
         e.end_token = index();
+        for (const Expr& a : e.args) e.depth = std::max(e.depth, a.depth + 1);
+        if (e.depth > kMaxDepth)
+            throw SourceError(e.pos, "the expression is nested too deeply (more than " + std::to_string(kMaxDepth) +
+                                         " operator levels)");
         return e;
+    }
+    // Counts one level of recursion into an operand for as long as it lives.
+    struct Nested {
+        Parser& p;
+        explicit Nested(Parser& parser) : p(parser) {
+            if (++p.nesting_ > kMaxNesting)
+                p.fail("the expression is nested too deeply (more than " + std::to_string(kMaxNesting) +
+                       " brackets or prefix operators)");
+        }
+        Nested(const Nested&) = delete;
+        Nested& operator=(const Nested&) = delete;
+        ~Nested() { --p.nesting_; }
+    };
+    // lhs op rhs, or rhs appended to lhs when lhs is a chain of the same operator built here.
+    Expr chained(ExprKind k, Expr lhs, Expr rhs, bool& chain) const {
+        if (!chain || lhs.kind != k) {
+            chain = true;
+            return binary(k, std::move(lhs), std::move(rhs));
+        }
+        lhs.args.push_back(std::move(rhs));
+        return finish(std::move(lhs));
     }
     Expr binary(ExprKind k, Expr lhs, Expr rhs) const {
         Expr e;
@@ -436,6 +465,7 @@ private:
     }
 
     Expr expression() {
+        const Nested nested(*this);
         if (!quantifier_ahead()) return in_expr();
         Expr e = start(ExprKind::Quantifier);
         e.value = advance().is("forall") ? 1 : 0;
@@ -482,6 +512,7 @@ private:
     Expr implies_expr() {
         Expr lhs = iff_expr();
         if (!accept("->") && !accept("implies")) return lhs;
+        const Nested nested(*this);
         return binary(ExprKind::Implies, std::move(lhs), implies_expr());
     }
 
@@ -493,19 +524,23 @@ private:
 
     Expr or_expr() {
         Expr e = and_expr();
+        bool chain = false;
         while (true) {
-            if (accept("|") || accept("or"))
-                e = binary(ExprKind::Or, std::move(e), and_expr());
-            else if (accept("xor"))
+            if (accept("|") || accept("or")) {
+                e = chained(ExprKind::Or, std::move(e), and_expr(), chain);
+            } else if (accept("xor")) {
                 e = binary(ExprKind::Xor, std::move(e), and_expr());
-            else
+                chain = false;
+            } else {
                 return e;
+            }
         }
     }
 
     Expr and_expr() {
         Expr e = relational_expr();
-        while (accept("&") || accept("and")) e = binary(ExprKind::And, std::move(e), relational_expr());
+        bool chain = false;
+        while (accept("&") || accept("and")) e = chained(ExprKind::And, std::move(e), relational_expr(), chain);
         return e;
     }
 
@@ -578,6 +613,7 @@ private:
             Expr e = start(ExprKind::Past);
             const std::string& w = advance().text;
             e.name = one_of(w, {"Y", "PREV"}) ? "PREV" : one_of(w, {"H", "HISTORICALLY"}) ? "HISTORICALLY" : "ONCE";
+            const Nested nested(*this);
             e.args.push_back(unary_expr());
             return finish(std::move(e));
         }
@@ -595,6 +631,7 @@ private:
         if (t.is("!") || t.is("-")) {
             Expr e = start(t.is("!") ? ExprKind::Not : ExprKind::Neg);
             advance();
+            const Nested nested(*this);
             e.args.push_back(primary());
             return finish(std::move(e));
         }
@@ -652,6 +689,7 @@ private:
     Module& m_;
     const std::vector<Token>& t_;
     size_t i_ = 0;
+    uint32_t nesting_ = 0;
 };
 
 }  // namespace

@@ -128,7 +128,11 @@ uint32_t Translator::add_variables(const std::string& name, Player player, const
             case Type::Kind::Enum: v = Variable::enumeration(element, player, *t.labels); break;
         }
         v.declared_at = at;
-        spec_.add_variable(std::move(v));
+        // An element's name (with its brackets) cannot be another declaration's: no search needed.
+        if (t.dims.empty())
+            spec_.add_variable(std::move(v));
+        else
+            spec_.variables.push_back(std::move(v));
     }
     return first;
 }
@@ -234,6 +238,11 @@ Type Translator::resolve(const TypeSpec& spec, const Scope& scope) {
         dims.push_back(static_cast<uint32_t>(n));
     }
     dims.insert(dims.end(), t.dims.begin(), t.dims.end());
+    uint64_t elements = 1;
+    for (const uint32_t d : dims)
+        if ((elements *= d) > kMaxArrayElements)
+            throw SourceError(spec.pos, "an array of more than " + std::to_string(kMaxArrayElements) +
+                                            " elements is more than gr1x reads");
     t.dims = std::move(dims);
     return t;
 }

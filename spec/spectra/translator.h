@@ -132,6 +132,19 @@ private:
     std::set<std::string> resolving_;
     std::map<std::pair<const DefineDecl*, bool>, Value> define_cache_;
     std::set<const DefineDecl*> defines_in_progress_;
+    // The predicates whose bodies are being evaluated, innermost last, and the depth of eval():
+    // at most kMaxEvalDepth, so that a predicate calling itself is an error, not a stack overflow.
+    static constexpr uint32_t kMaxEvalDepth = 500;
+    static constexpr uint64_t kMaxArrayElements = 65'536;
+    std::vector<const std::string*> expanding_;
+    uint32_t depth_ = 0;
+    struct Deeper {
+        Deeper(Translator& t, const Expr& e);
+        Deeper(const Deeper&) = delete;
+        Deeper& operator=(const Deeper&) = delete;
+        ~Deeper() { --t_.depth_; }
+        Translator& t_;
+    };
     struct Past {
         std::string op;
         std::vector<Formula> args;
