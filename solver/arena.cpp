@@ -108,6 +108,11 @@ public:
         input_table_ = PackedTable(input_codec_.words());
         env_moves_ = MoveEnumerator(shifted(a_.env_vars, n_), compile(spec, Part::EnvTrans), domains_);
         sys_moves_ = MoveEnumerator(shifted(a_.sys_vars, n_), compile(spec, Part::SysTrans), domains_);
+        // One state's list of moves is built whole before the limits are checked: bound it too.
+        const std::string one_state = "the moves of one state need more than --max-memory " +
+                                      std::to_string(limits_.max_memory_bytes >> 20) + " MiB";
+        env_moves_.limit_solutions(limits_.max_memory_bytes / (4 * std::max<size_t>(1, a_.env_vars.size())), one_state);
+        sys_moves_.limit_solutions(limits_.max_memory_bytes / (4 * std::max<size_t>(1, a_.sys_vars.size())), one_state);
         env_init_ = compile(spec, Part::EnvInit);
         sys_init_ = compile(spec, Part::SysInit);
         for (const auto& c : spec.part(Part::EnvGoals)) env_goal_f_.emplace_back(c.formula, n_);
@@ -148,6 +153,10 @@ private:
     void add_initial_states() {
         MoveEnumerator env_init(a_.env_vars, env_init_, domains_);
         MoveEnumerator sys_init(a_.sys_vars, sys_init_, domains_);
+        const std::string beyond = "the initial states exceed --max-states " + std::to_string(limits_.max_states) +
+                                   " before any state was expanded";
+        env_init.limit_solutions(limits_.max_states, beyond);
+        sys_init.limit_solutions(limits_.max_states, beyond);
         std::vector<int32_t> values(2 * size_t{n_}, 0);
         const auto xs = env_init.solutions(values.data());
         a_.init_group_begin.push_back(0);

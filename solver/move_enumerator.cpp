@@ -4,6 +4,8 @@
 #include <bit>
 #include <cstddef>
 
+#include "spec/source_error.h"
+
 namespace gr1x {
 
 namespace {
@@ -116,6 +118,8 @@ uint32_t MoveEnumerator::search(uint32_t level, int32_t* slots, std::vector<int3
         return 0;
     }
     if (level == assign_.size()) {
+        if (!assign_.empty() && (out.size() - call_begin_) / assign_.size() >= max_solutions_)
+            throw ResourceLimit(limit_message_);
         for (const uint32_t s : assign_) out.push_back(slots[s]);
         return 1;
     }
@@ -147,10 +151,16 @@ uint64_t MoveEnumerator::key(const int32_t* slots) const {
     return k;
 }
 
+void MoveEnumerator::limit_solutions(uint64_t n, std::string message) {
+    max_solutions_ = n;
+    limit_message_ = std::move(message);
+}
+
 MoveEnumerator::Solutions MoveEnumerator::solutions(int32_t* slots) {
     const auto width = static_cast<uint32_t>(assign_.size());
     if (!cacheable_) {
         scratch_.clear();
+        call_begin_ = 0;
         const uint32_t count = specialise(slots) ? search(0, slots, scratch_) : 0;
         return {scratch_.data(), count, width};
     }
@@ -167,6 +177,7 @@ MoveEnumerator::Solutions MoveEnumerator::solutions(int32_t* slots) {
     }
     if (it == cache_.end()) {
         const auto offset = static_cast<uint32_t>(pool_.size());
+        call_begin_ = offset;
         const uint32_t count = specialise(slots) ? search(0, slots, pool_) : 0;
         const auto id = static_cast<uint32_t>(cache_.size() + 1);
         it = cache_.emplace(k, CacheEntry{offset, count, id}).first;

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -42,6 +43,9 @@ public:
     // The solutions for the current values of the input slots in `slots`. Valid until the
     // next call. The assigned slots of `slots` are overwritten (scratch).
     Solutions solutions(int32_t* slots);
+    // From now on, a call that finds more than `n` solutions throws ResourceLimit(message)
+    // instead of listing them (the initial states of a huge initial condition).
+    void limit_solutions(uint64_t n, std::string message);
     [[nodiscard]] const std::vector<uint32_t>& assign() const { return assign_; }
     [[nodiscard]] uint64_t cache_bytes() const { return pool_.size() * sizeof(int32_t) + cache_.size() * 40; }
 
@@ -55,6 +59,9 @@ private:
     [[nodiscard]] uint64_t key(const int32_t* slots) const;
 
     std::vector<uint32_t> assign_;
+    uint64_t max_solutions_ = UINT64_MAX;
+    std::string limit_message_;
+    mutable size_t call_begin_ = 0;  // where this call's solutions start in the output
     std::vector<SlotDomain> assign_domains_;
     std::vector<CompiledFormula> conjuncts_;
     std::vector<std::vector<uint32_t>> at_level_;  // level 0: before any slot; k: after slot k-1
