@@ -40,6 +40,16 @@ constexpr Invalid kInvalid[] = {
      "the environment's safety may not constrain the robot's next value 'next_head'"},
     {"SYNTECH17/group5/realizable/roboticarm_Robot_223.spectra",
      "the environment's safety may not constrain the robot's next value 'aColor'"},
+    // "ASM INI can have only ENV variables" (Spectra's checker follows the define noRequests to the
+    // robot's shuttleTasksFwd)
+    {"SYNTECH17/group3/realizable/AirportShuttleProject_AirportShuttle1_AirportShuttle_158.spectra",
+     "the environment's initial condition may not mention the robot's 'shuttleTasksFwd[0]'"},
+    {"SYNTECH17/group3/realizable/AirportShuttleProject_AirportShuttle1_AirportShuttle_160.spectra",
+     "the environment's initial condition may not mention the robot's 'shuttleTasksFwd[0]'"},
+    {"SYNTECH17/group3/realizable/AirportShuttleProject_AirportShuttle1_AirportShuttle_161.spectra",
+     "the environment's initial condition may not mention the robot's 'shuttleTasksFwd[0]'"},
+    {"SYNTECH17/group3/realizable/AirportShuttleProject_AirportShuttle1_AirportShuttle_162.spectra",
+     "the environment's initial condition may not mention the robot's 'shuttleTasksFwd[0]'"},
 };
 
 // Verdicts that differ from the label, investigated (docs/PERFORMANCE.md, Spectra corpus).
