@@ -101,15 +101,7 @@ void Translator::add_pattern_instance(const ConstraintDecl& c, const Scope& scop
     if (c.clause.keyword)
         spec_.warnings.push_back(use.pos.to_string() + ": the temporal operator before the pattern '" + pd.name +
                                  "' is ignored (Spectra instantiates a pattern as it is written)");
-    Scope ps;
-    ps.module = pattern.module;
-    for (size_t k = 0; k < pd.params.size(); ++k) {
-        Binding b;
-        b.kind = Binding::Kind::Argument;
-        b.expr = &call.args[k];
-        b.scope = &scope;
-        ps.names[pd.params[k].name] = b;
-    }
+    Scope ps = arguments_scope(pattern.module, pd.params, call.args, scope);
     for (const VarDecl& v : pd.vars) {
         Binding b;
         b.kind = Binding::Kind::Variable;

@@ -223,6 +223,20 @@ Value Translator::eval_name(const Expr& e, const Scope& s, bool next) {
     throw SourceError(e.pos, "unknown name '" + e.name + "'", near.empty() ? "" : "did you mean '" + near + "'?");
 }
 
+Scope arguments_scope(const Module* module, const std::vector<Param>& params, const std::vector<Expr>& args,
+                      const Scope& caller) {
+    Scope out;
+    out.module = module;
+    for (size_t k = 0; k < params.size(); ++k) {
+        Binding b;
+        b.kind = Binding::Kind::Argument;
+        b.expr = &args[k];
+        b.scope = &caller;
+        out.names[params[k].name] = b;
+    }
+    return out;
+}
+
 Value Translator::eval_call(const Expr& e, const Scope& s, bool next) {
     const auto it = symbols_.find(e.name);
     if (it == symbols_.end() ||
@@ -242,15 +256,7 @@ Value Translator::eval_call(const Expr& e, const Scope& s, bool next) {
         throw SourceError(e.pos, "the predicate '" + e.name + "' takes " + std::to_string(p.params.size()) +
                                      " argument" + (p.params.size() == 1 ? "" : "s") + ", found " +
                                      std::to_string(e.args.size()));
-    Scope ps;
-    ps.module = it->second.module;
-    for (size_t k = 0; k < p.params.size(); ++k) {
-        Binding b;
-        b.kind = Binding::Kind::Argument;
-        b.expr = &e.args[k];
-        b.scope = &s;
-        ps.names[p.params[k].name] = b;
-    }
+    const Scope ps = arguments_scope(it->second.module, p.params, e.args, s);
     expanding_.push_back(&p.name);
     Value v = eval(p.body, ps, next);
     expanding_.pop_back();

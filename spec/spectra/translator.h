@@ -65,6 +65,11 @@ struct Scope {
     std::map<std::string, Binding> names;
 };
 
+// The scope of a predicate's or pattern's body in `module`: each parameter bound by name to its
+// argument, evaluated in `caller` (Spectra substitutes arguments as written).
+Scope arguments_scope(const Module* module, const std::vector<Param>& params, const std::vector<Expr>& args,
+                      const Scope& caller);
+
 // A global name.
 struct Symbol {
     enum class Kind : uint8_t { Type, Variable, Define, Predicate, Pattern };
