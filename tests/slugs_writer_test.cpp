@@ -276,7 +276,7 @@ Gr1Spec awkward_names() {
         s.add_variable(Variable::boolean(name, s.variables.size() % 2 == 0 ? Player::Env : Player::Sys));
     s.add_variable(Variable::integer("n@", Player::Sys, 0, 5));
     const auto add = [&](Part p, Formula f) {
-        s.part(p).push_back(Conjunct{std::move(f), Provenance{p, Origin::User, {}, "", 0, {}}});
+        s.part(p).push_back(Conjunct{std::move(f), Provenance{p, Origin::User, {}, "", 0, {}, {}, {}}});
     };
     add(Part::SysTrans, Formula::iff(Formula::atom({1, true}), Formula::atom({0, true})));
     add(Part::SysTrans, Formula::implies(Formula::atom({3}), Formula::equals({7, true}, 4)));
