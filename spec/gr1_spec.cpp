@@ -35,9 +35,7 @@ std::string_view origin_name(Origin o) {
     return "?";
 }
 
-std::string_view init_semantics_name(InitSemantics s) {
-    return s == InitSemantics::All ? "all" : "env-all-sys-exists";
-}
+std::string_view init_semantics_name(InitSemantics s) { return s == InitSemantics::All ? "all" : "env-all-sys-exists"; }
 
 std::string_view input_format_name(InputFormat f) {
     switch (f) {
@@ -56,8 +54,7 @@ std::optional<uint32_t> Gr1Spec::find_variable(std::string_view name) const {
 }
 
 uint32_t Gr1Spec::add_variable(Variable v) {
-    if (find_variable(v.name))
-        throw SourceError(v.declared_at, "variable '" + v.name + "' is declared twice");
+    if (find_variable(v.name)) throw SourceError(v.declared_at, "variable '" + v.name + "' is declared twice");
     variables.push_back(std::move(v));
     return static_cast<uint32_t>(variables.size() - 1);
 }
@@ -76,8 +73,8 @@ std::vector<std::string> Gr1Spec::variable_names() const {
 
 namespace {
 void reject(const Conjunct& c, const std::string& what) {
-    throw SourceError(c.provenance.pos, what + " in " + std::string(part_name(c.provenance.part)) + ": '" +
-                                            c.provenance.sentence + "'");
+    throw SourceError(c.provenance.pos,
+                      what + " in " + std::string(part_name(c.provenance.part)) + ": '" + c.provenance.sentence + "'");
 }
 }  // namespace
 

@@ -64,10 +64,10 @@ struct Gr1Spec {
     std::array<std::vector<Conjunct>, 6> parts;
     InitSemantics init = InitSemantics::All;
     InputFormat format = InputFormat::StructuredSlugs;
-    std::string source;                    // the main input file
-    std::optional<Workspace> workspace;    // LTLMoP input: the map
-    std::vector<std::string> warnings;     // non-fatal remarks made while reading, each a whole
-                                           // line "file:line:column: warning: ..."
+    std::string source;                  // the main input file
+    std::optional<Workspace> workspace;  // LTLMoP input: the map
+    std::vector<std::string> warnings;   // non-fatal remarks made while reading, each a whole
+                                         // line "file:line:column: warning: ..."
 
     [[nodiscard]] std::vector<Conjunct>& part(Part p) { return parts[static_cast<size_t>(p)]; }
     [[nodiscard]] const std::vector<Conjunct>& part(Part p) const { return parts[static_cast<size_t>(p)]; }

@@ -68,7 +68,8 @@ public:
                 continue;
             }
             const Part part = part_of(sl.section);
-            Provenance p{part, Origin::User, SourcePos{filename_, sl.line.number, 1}, std::string(sl.line.text), 0, {}, {}, {}};
+            Provenance p{
+                part, Origin::User, SourcePos{filename_, sl.line.number, 1}, std::string(sl.line.text), 0, {}, {}, {}};
             spec_.part(part).push_back(Conjunct{std::move(f), std::move(p)});
         }
         warn_missing_limits();

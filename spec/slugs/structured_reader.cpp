@@ -58,7 +58,8 @@ Gr1Spec parse_structuredslugs(std::string_view text, const std::string& filename
         const InfixScope scope{spec.variables, by_name, sl.section};
         Formula f = formula_of(sl, filename, scope, names);
         const Part part = part_of(sl.section);
-        Provenance p{part, Origin::User, SourcePos{filename, sl.line.number, 1}, std::string(sl.line.text), 0, {}, {}, {}};
+        Provenance p{part, Origin::User, SourcePos{filename, sl.line.number, 1}, std::string(sl.line.text), 0, {}, {},
+                     {}};
         spec.part(part).push_back(Conjunct{std::move(f), std::move(p)});
     }
     return spec;
