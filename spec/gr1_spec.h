@@ -41,6 +41,8 @@ struct Provenance {
     std::string sentence;  // the text the user wrote (the whole sentence or formula line)
     uint32_t index = 0;    // index of this conjunct among those its sentence produced
     std::string region;    // Topology: the region the conjunct is about
+    std::string name;      // Spectra: the name of its asm/gar ("" when unnamed)
+    std::string via;       // Spectra: the instance that produced it ("pattern p (file:line)", "monitor m", ...)
 };
 
 struct Conjunct {
@@ -54,8 +56,8 @@ enum class InitSemantics : uint8_t {
 };
 std::string_view init_semantics_name(InitSemantics s);  // "all", "env-all-sys-exists"
 
-enum class InputFormat : uint8_t { Ltlmop, StructuredSlugs, Slugsin };
-std::string_view input_format_name(InputFormat f);  // "ltlmop", "structuredslugs", "slugsin"
+enum class InputFormat : uint8_t { Ltlmop, StructuredSlugs, Slugsin, Spectra };
+std::string_view input_format_name(InputFormat f);  // "ltlmop", "structuredslugs", "slugsin", "spectra"
 
 struct Gr1Spec {
     std::vector<Variable> variables;  // declaration order; indices are VarRef::var
