@@ -17,10 +17,27 @@ std::string join(const std::vector<std::string>& xs, std::string_view sep) {
     return s;
 }
 
+// The rooms a location lies in (none for free space); its label without a workspace.
+std::vector<std::string> rooms_of(const Gr1Spec& spec, const Literal& l) {
+    const Variable& v = spec.variables[l.var];
+    if (!spec.workspace || static_cast<size_t>(l.value) >= spec.workspace->pieces.size())
+        return {v.value_name(l.value)};
+    const Workspace& ws = *spec.workspace;
+    std::vector<std::string> out;
+    for (const uint32_t r : ws.pieces[static_cast<size_t>(l.value)].regions)
+        if (ws.regions[r].kind == RegionKind::Room) out.push_back(ws.regions[r].name);
+    return out;
+}
+
 // A current value in LTLMoP's past tense: "you were in kitchen", "you did not sense fire".
+// A location is said by its rooms ("you were in kitchen and you were in hall").
 std::string past_words(const Gr1Spec& spec, const Literal& l) {
     const Variable& v = spec.variables[l.var];
-    if (v.role == VarRole::Location) return "you were in " + v.value_name(l.value);
+    if (v.role == VarRole::Location) {
+        std::vector<std::string> ws;
+        for (const std::string& room : rooms_of(spec, l)) ws.push_back("you were in " + room);
+        return join(ws, " and ");
+    }
     if (v.player == Player::Env) return l.value ? "you sensed " + v.name : "you did not sense " + v.name;
     return l.value ? "you activated " + v.name : "you did not activate " + v.name;
 }
@@ -35,7 +52,9 @@ std::string value_words(const Gr1Spec& spec, const Literal& l) {
 // A value in the summary: "person on", "the robot in r5", "x = 3".
 std::string summary_words(const Gr1Spec& spec, const Literal& l) {
     const Variable& v = spec.variables[l.var];
-    if (v.role == VarRole::Location) return "the robot in " + v.value_name(l.value);
+    if (v.role == VarRole::Location)
+        return "the robot in " +
+               (spec.workspace ? spec.workspace->describe(static_cast<uint32_t>(l.value)) : v.value_name(l.value));
     if (v.type == VarType::Boolean) return v.name + (l.value ? " on" : " off");
     return v.name + " = " + v.value_name(l.value);
 }
@@ -45,9 +64,10 @@ enum class Words : uint8_t { Past, Value, Summary };
 std::vector<std::string> words(const Gr1Spec& spec, const std::vector<Literal>& ls, Words w) {
     std::vector<std::string> out;
     for (const Literal& l : ls)
-        out.push_back(w == Words::Past    ? past_words(spec, l)
-                      : w == Words::Value ? value_words(spec, l)
-                                          : summary_words(spec, l));
+        if (w != Words::Past || spec.variables[l.var].role != VarRole::Location || !rooms_of(spec, l).empty())
+            out.push_back(w == Words::Past    ? past_words(spec, l)
+                          : w == Words::Value ? value_words(spec, l)
+                                              : summary_words(spec, l));
     return out;
 }
 
@@ -76,8 +96,9 @@ std::string negated_inputs(const Gr1Spec& spec, const Situation& s) {
 std::string sentence(const Gr1Spec& spec, RepairKind kind, const Situation& s) {
     if (kind == RepairKind::EnvGoal) return "Infinitely often " + negated_inputs(spec, s);
     if (kind == RepairKind::EnvInit) return "Env starts with " + negated_inputs(spec, s);
-    if (s.state.empty()) return "Always " + negated_inputs(spec, s);
-    return "If " + join(words(spec, s.state, Words::Past), " and ") + " then always " + negated_inputs(spec, s);
+    const std::vector<std::string> state = words(spec, s.state, Words::Past);  // free space cannot be named
+    if (state.empty()) return "Always " + negated_inputs(spec, s);
+    return "If " + join(state, " and ") + " then always " + negated_inputs(spec, s);
 }
 
 // The file line of a conjunct's sentence (LTLMoP numbers lines inside the Spec block).

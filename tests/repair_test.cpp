@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "explain/explanation.h"
+#include "explain/repair_candidates.h"
+#include "explain/repair_text.h"
 #include "spec/load.h"
 #include "spec/slugs/writer.h"
 #include "tests/support/paths.h"
@@ -152,6 +154,37 @@ TEST(Repair, ApplyWritesARealizableCopyAndLeavesTheInput) {
     EXPECT_EQ(test::read_text(in), before);
     EXPECT_EQ(test::run_command(g + " repair " + test::source_path("examples/hallway/hallway_patrol.spec")).exit_code,
               10);
+    std::filesystem::remove_all(dir);
+}
+
+// Every candidate, verified or not, is written so that gr1x's reader accepts it: on a
+// decomposed map a location is said by the rooms it lies in ("you were in hall and you were in
+// kitchen" for their overlap), never by a piece's label.
+TEST(Repair, EveryCandidateIsReadBackOnADecomposedMap) {
+    const auto dir = std::filesystem::temp_directory_path() / ("gr1x_repair_map_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string src = test::source_path("examples/apartment");
+    std::filesystem::copy_file(src + "/apartment.regions", dir / "apartment.regions");
+    std::string text = test::read_text(src + "/apartment_livelock.spec");
+    const std::string rule = "If you are sensing cleaning then do not hall\n";
+    ASSERT_NE(text.find(rule), std::string::npos);
+    text.insert(text.find(rule) + rule.size(), "If you are sensing cleaning then stay there\n");
+    const std::string path = (dir / "trapped.spec").string();
+    const Gr1Spec spec = parse_spec(text, path);
+    const Explanation e = explain(spec, ExplainOptions{});
+    ASSERT_FALSE(e.result.realizable);
+    const auto candidates = repair_candidates(spec, e);
+    bool rooms = false;
+    for (const RepairCandidate& c : candidates) {
+        const auto edits = repair_edits(spec, text, c);
+        ASSERT_FALSE(edits.empty());
+        for (const FileEdit& ed : edits) {
+            EXPECT_EQ(ed.text.find('+'), std::string::npos) << ed.text;
+            rooms = rooms || ed.text.find("you were in hall and you were in kitchen") != std::string::npos;
+        }
+        EXPECT_NO_THROW((void)parse_spec(apply_edits(text, spec, edits, "test"), path)) << edits[0].text;
+    }
+    EXPECT_TRUE(rooms);
     std::filesystem::remove_all(dir);
 }
 
