@@ -46,6 +46,16 @@ void Translator::declare(const std::string& name, Symbol s) {
                           "the other declaration is at " + it->second.pos.to_string());
 }
 
+template <class Decl>
+void Translator::declare_decl(const Module& m, const Decl& d, Symbol::Kind kind, const Decl* Symbol::*field) {
+    Symbol s;
+    s.kind = kind;
+    s.module = &m;
+    s.pos = d.pos;
+    s.*field = &d;
+    declare(d.name, s);
+}
+
 void Translator::collect_symbols() {
     for (const Module& m : modules_) {
         for (const TypeDecl& d : m.types) {
@@ -56,37 +66,11 @@ void Translator::collect_symbols() {
                 it->second.type_decl->type.labels == d.type.labels && it->second.type_decl->type.kind == d.type.kind &&
                 d.type.kind == TypeSpec::Kind::Enum && d.type.dimensions.empty())
                 continue;
-            Symbol s;
-            s.kind = Symbol::Kind::Type;
-            s.module = &m;
-            s.pos = d.pos;
-            s.type_decl = &d;
-            declare(d.name, s);
+            declare_decl(m, d, Symbol::Kind::Type, &Symbol::type_decl);
         }
-        for (const DefineDecl& d : m.defines) {
-            Symbol s;
-            s.kind = Symbol::Kind::Define;
-            s.module = &m;
-            s.pos = d.pos;
-            s.define = &d;
-            declare(d.name, s);
-        }
-        for (const PredicateDecl& d : m.predicates) {
-            Symbol s;
-            s.kind = Symbol::Kind::Predicate;
-            s.module = &m;
-            s.pos = d.pos;
-            s.predicate = &d;
-            declare(d.name, s);
-        }
-        for (const PatternDecl& d : m.patterns) {
-            Symbol s;
-            s.kind = Symbol::Kind::Pattern;
-            s.module = &m;
-            s.pos = d.pos;
-            s.pattern = &d;
-            declare(d.name, s);
-        }
+        for (const DefineDecl& d : m.defines) declare_decl(m, d, Symbol::Kind::Define, &Symbol::define);
+        for (const PredicateDecl& d : m.predicates) declare_decl(m, d, Symbol::Kind::Predicate, &Symbol::predicate);
+        for (const PatternDecl& d : m.patterns) declare_decl(m, d, Symbol::Kind::Pattern, &Symbol::pattern);
     }
     // Enumeration labels, wherever they are declared.
     const auto add_labels = [&](const TypeSpec& t) { labels_.insert(t.labels.begin(), t.labels.end()); };

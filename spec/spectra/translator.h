@@ -94,6 +94,9 @@ public:
 private:
     // declarations (translator.cpp)
     void declare(const std::string& name, Symbol s);
+    // Declares `d` (a type, define, predicate or pattern of module `m`) as a symbol of `kind`.
+    template <class Decl>
+    void declare_decl(const Module& m, const Decl& d, Symbol::Kind kind, const Decl* Symbol::*field);
     void collect_symbols();
     void declare_variables();
     Type resolve(const TypeSpec& t, const Scope& scope);
