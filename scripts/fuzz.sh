@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}; shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_ltlmop fuzz_structuredslugs fuzz_slugsin fuzz_pipeline)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_ltlmop fuzz_structuredslugs fuzz_slugsin fuzz_spectra fuzz_pipeline)
 CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGR1X_FUZZ=ON \
   -DGR1X_BUILD_TESTS=OFF -DGR1X_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-fuzz --parallel "$(nproc)" --target "${targets[@]}"
@@ -25,6 +25,8 @@ mapfile -t prefix < <(find examples tests/data -name '*.slugsin' -size -16k)
 seed fuzz_structuredslugs "${structured[@]}"
 seed fuzz_pipeline "${structured[@]}"
 seed fuzz_slugsin "${prefix[@]}"
+mapfile -t spectra < <(find examples tests/data -name '*.spectra' -size -16k)
+seed fuzz_spectra "${spectra[@]}"
 mkdir -p build-fuzz/seeds/fuzz_ltlmop
 while IFS= read -r spec; do
   regions=$(awk '/^RegionFile:/ { getline; gsub(/^[ \t]+|[ \t\r]+$/, ""); print; exit }' "$spec")
