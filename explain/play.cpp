@@ -8,6 +8,7 @@
 
 #include "encoder/mus.h"
 #include "encoder/unroll.h"
+#include "spec/text_file.h"
 
 namespace gr1x {
 
@@ -41,12 +42,6 @@ std::vector<uint32_t> vars_of(const Gr1Spec& spec, Player p) {
 
 bool holds(const Formula& f, const Valuation& cur, const Valuation& nxt) {
     return evaluate(f, [&](VarRef r) { return r.next ? nxt[r.var] : cur[r.var]; });
-}
-
-std::string join(const std::vector<std::string>& xs, const std::string& sep) {
-    std::string s;
-    for (size_t k = 0; k < xs.size(); ++k) s += (k ? sep : "") + xs[k];
-    return s;
 }
 
 std::string lower(std::string_view s) {

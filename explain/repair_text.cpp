@@ -11,12 +11,6 @@ namespace {
 
 bool is_ltlmop(const Gr1Spec& spec) { return spec.format == InputFormat::Ltlmop; }
 
-std::string join(const std::vector<std::string>& xs, std::string_view sep) {
-    std::string s;
-    for (size_t k = 0; k < xs.size(); ++k) s += (k ? std::string(sep) : "") + xs[k];
-    return s;
-}
-
 // The rooms a location lies in (none for free space); its label without a workspace.
 std::vector<std::string> rooms_of(const Gr1Spec& spec, const Literal& l) {
     const Variable& v = spec.variables[l.var];

@@ -7,6 +7,7 @@
 
 #include "explain/core_check.h"
 #include "solver/export/strategy_export.h"
+#include "spec/text_file.h"
 
 namespace gr1x {
 
@@ -53,12 +54,6 @@ std::vector<uint32_t> lines_of(const Gr1Spec& spec, Part part, const std::vector
         if (p.origin == Origin::User && p.pos.line > 0) lines.insert(p.pos.line);
     }
     return {lines.begin(), lines.end()};
-}
-
-std::string join(const std::vector<std::string>& xs, const std::string& sep) {
-    std::string s;
-    for (size_t k = 0; k < xs.size(); ++k) s += (k ? sep : "") + xs[k];
-    return s;
 }
 
 std::string_view method_name(MinimizeMethod m) { return m == MinimizeMethod::Deletion ? "deletion" : "quickxplain"; }

@@ -22,6 +22,15 @@ std::string read_text_file(const std::string& path, const SourcePos& pos) {
     return s.str();
 }
 
+std::string join(const std::vector<std::string>& items, std::string_view sep) {
+    std::string out;
+    for (size_t k = 0; k < items.size(); ++k) {
+        if (k > 0) out += sep;
+        out += items[k];
+    }
+    return out;
+}
+
 std::vector<std::string_view> split_lines(std::string_view text) {
     std::vector<std::string_view> lines;
     size_t start = 0;

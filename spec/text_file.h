@@ -1,4 +1,4 @@
-// Reading a whole input file, with the errors a user can act on.
+// Reading a whole input file, with the errors a user can act on; splitting and joining lines of text.
 #pragma once
 
 #include <string>
@@ -13,6 +13,9 @@ namespace gr1x {
 // is a directory", "...: it is not a regular file") when it cannot be read: only regular
 // files (or links to them) are read, so a device such as /dev/zero is refused, not read forever.
 [[nodiscard]] std::string read_text_file(const std::string& path, const SourcePos& pos);
+
+// `items` with `sep` between each two: join({"a", "b"}, ", ") is "a, b".
+[[nodiscard]] std::string join(const std::vector<std::string>& items, std::string_view sep);
 
 // The lines of `text` without their ends, which are "\n", "\r\n" or "\r" (as Python reads
 // them); a last line without an end counts, an empty text has no line.

@@ -3,15 +3,11 @@
 #include <algorithm>
 #include <map>
 
+#include "spec/text_file.h"
+
 namespace gr1x {
 
 namespace {
-
-std::string join(const std::vector<std::string>& items, const std::string& sep) {
-    std::string out;
-    for (const auto& s : items) out += (out.empty() ? "" : sep) + s;
-    return out;
-}
 
 // A region name as one word: "between a and b" -> "between_a_and_b".
 std::string word_of(const std::string& name) {

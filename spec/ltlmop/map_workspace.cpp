@@ -9,16 +9,11 @@
 #include "spec/ltlmop/locative_areas.h"
 #include "spec/ltlmop/text_util.h"
 #include "spec/ltlmop/topology.h"
+#include "spec/text_file.h"
 
 namespace gr1x::ltlmop {
 
 namespace {
-
-std::string join(const std::vector<std::string>& items) {
-    std::string out;
-    for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
-    return out;
-}
 
 std::optional<uint32_t> boundary_of(const RegionsFile& map) {
     for (uint32_t i = 0; i < map.regions.size(); ++i)
@@ -218,7 +213,7 @@ void compare_mapping(const SpecFile& spec, const Decomposition& d, const Decompo
         const std::string recorded = e.pieces.empty()
                                          ? "no pieces"
                                          : std::to_string(e.pieces.size()) + " piece" +
-                                               (e.pieces.size() == 1 ? "" : "s") + " (" + join(e.pieces) + ")";
+                                               (e.pieces.size() == 1 ? "" : "s") + " (" + join(e.pieces, ", ") + ")";
         warn("RegionMapping gives '" + printable(name) + "' " + recorded + "; gr1x's decomposition of the map gives " +
              std::to_string(have));
     }

@@ -3,18 +3,13 @@
 #include <map>
 
 #include "spec/ltlmop/text_util.h"
+#include "spec/text_file.h"
 
 namespace gr1x::ltlmop {
 
 bool is_boundary(const std::string& name) { return iequals(name, "boundary"); }
 
 namespace {
-
-std::string join(const std::vector<std::string>& items) {
-    std::string out;
-    for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
-    return out;
-}
 
 // Why a non-identity mapping cannot be followed.
 std::string cannot(const std::string& why) {
@@ -27,9 +22,9 @@ void check_entry(const MappingEntry& e, const RegionsFile& map, const RobotRegio
     const std::string& name = e.region;
     if (iequals(name, "others")) {
         if (!e.pieces.empty())
-            throw SourceError(e.pos,
-                              "RegionMapping gives 'others' (free space no region covers) the pieces " + join(e.pieces),
-                              cannot(why));
+            throw SourceError(
+                e.pos, "RegionMapping gives 'others' (free space no region covers) the pieces " + join(e.pieces, ", "),
+                cannot(why));
         return;
     }
     if (name.find('$') != std::string::npos)
@@ -47,7 +42,7 @@ void check_entry(const MappingEntry& e, const RegionsFile& map, const RobotRegio
     if (e.pieces.size() != 1)
         throw SourceError(e.pos,
                           "region '" + name + "' is mapped to " + std::to_string(e.pieces.size()) + " pieces (" +
-                              join(e.pieces) + ")",
+                              join(e.pieces, ", ") + ")",
                           cannot(why));
 }
 
