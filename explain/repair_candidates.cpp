@@ -21,6 +21,13 @@ double share(const Gr1Spec& spec, const Situation& s) {
     return p;
 }
 
+// An added assumption ruling out `situations`, with the share of situations it rules out.
+RepairCandidate assumption(const Gr1Spec& spec, RepairKind kind, std::vector<Situation> situations) {
+    RepairCandidate c{kind, std::move(situations)};
+    for (const Situation& s : c.situations) c.restriction += share(spec, s);
+    return c;
+}
+
 // What a deadlock depends on: the current values and the environment's next inputs that the
 // safety conjuncts forbidding every reply read.
 Situation deadlock_situation(const Gr1Spec& spec, const DeadlockCase& d) {
@@ -86,9 +93,7 @@ void goal_candidates(const Gr1Spec& spec, const Explanation& e, std::vector<Repa
     for (const auto& [lit, count] : seen)
         if (count == nodes.size()) always.push_back(lit);
     const auto add = [&](std::vector<Literal> input) {
-        RepairCandidate c{RepairKind::EnvGoal, {Situation{{}, std::move(input)}}};
-        c.restriction = share(spec, c.situations[0]);
-        out.push_back(std::move(c));
+        out.push_back(assumption(spec, RepairKind::EnvGoal, {Situation{{}, std::move(input)}}));
     };
     for (const Literal& l : always) add({l});
     if (always.size() > 1) add(always);
@@ -107,9 +112,7 @@ void safety_candidates(const Gr1Spec& spec, const Explanation& e, std::vector<Re
         inputs.insert(Situation{{}, s.input});
     }
     const auto add = [&](std::vector<Situation> ss) {
-        RepairCandidate c{RepairKind::EnvSafety, std::move(ss)};
-        for (const Situation& s : c.situations) c.restriction += share(spec, s);
-        out.push_back(std::move(c));
+        out.push_back(assumption(spec, RepairKind::EnvSafety, std::move(ss)));
     };
     for (const auto* set : {&with_state, &inputs}) {
         for (const Situation& s : *set) add({s});
@@ -132,9 +135,7 @@ void init_candidates(const Gr1Spec& spec, const Explanation& e, std::vector<Repa
         if (!s.input.empty()) starts.insert(std::move(s));
     }
     const auto add = [&](std::vector<Situation> ss) {
-        RepairCandidate c{RepairKind::EnvInit, std::move(ss)};
-        for (const Situation& s : c.situations) c.restriction += share(spec, s);
-        out.push_back(std::move(c));
+        out.push_back(assumption(spec, RepairKind::EnvInit, std::move(ss)));
     };
     for (const Situation& s : starts) add({s});
     if (starts.size() > 1 && starts.size() <= 8) add({starts.begin(), starts.end()});

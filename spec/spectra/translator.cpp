@@ -56,6 +56,17 @@ void Translator::declare_decl(const Module& m, const Decl& d, Symbol::Kind kind,
     declare(d.name, s);
 }
 
+void Translator::declare_variable(const Module& m, const std::string& name, const SourcePos& pos, Player player,
+                                  const Type& type) {
+    Symbol s;
+    s.kind = Symbol::Kind::Variable;
+    s.module = &m;
+    s.pos = pos;
+    s.type = type;
+    s.var = add_variables(name, player, s.type, pos);
+    declare(name, s);
+}
+
 void Translator::collect_symbols() {
     for (const Module& m : modules_) {
         for (const TypeDecl& d : m.types) {
@@ -134,35 +145,17 @@ void Translator::declare_variables() {
             throw SourceError(at, "gr1x reads only patterns, predicates, defines and types from an imported file",
                               "move variables, monitors, counters and constraints into the main module");
         }
-        for (const VarDecl& d : m.vars) {
-            Symbol s;
-            s.kind = Symbol::Kind::Variable;
-            s.module = &m;
-            s.pos = d.pos;
-            s.type = resolve(d.type, scope);
-            s.var = add_variables(d.name, d.owner == Owner::Env ? Player::Env : Player::Sys, s.type, d.pos);
-            declare(d.name, s);
-        }
-        for (const MonitorDecl& d : m.monitors) {
-            Symbol s;
-            s.kind = Symbol::Kind::Variable;
-            s.module = &m;
-            s.pos = d.pos;
-            s.type = resolve(d.type, scope);
-            s.var = add_variables(d.name, Player::Sys, s.type, d.pos);
-            declare(d.name, s);
-        }
+        for (const VarDecl& d : m.vars)
+            declare_variable(m, d.name, d.pos, d.owner == Owner::Env ? Player::Env : Player::Sys,
+                             resolve(d.type, scope));
+        for (const MonitorDecl& d : m.monitors) declare_variable(m, d.name, d.pos, Player::Sys, resolve(d.type, scope));
         for (const CounterDecl& d : m.counters) {
-            Symbol s;
-            s.kind = Symbol::Kind::Variable;
-            s.module = &m;
-            s.pos = d.pos;
-            s.type.kind = Type::Kind::Int;
-            s.type.lo = constant_int(d.range[0], scope);
-            s.type.hi = constant_int(d.range[1], scope);
-            if (s.type.lo > s.type.hi) throw SourceError(d.range[0].pos, "the counter's range is empty");
-            s.var = add_variables(d.name, Player::Sys, s.type, d.pos);
-            declare(d.name, s);
+            Type t;
+            t.kind = Type::Kind::Int;
+            t.lo = constant_int(d.range[0], scope);
+            t.hi = constant_int(d.range[1], scope);
+            if (t.lo > t.hi) throw SourceError(d.range[0].pos, "the counter's range is empty");
+            declare_variable(m, d.name, d.pos, Player::Sys, t);
         }
     }
 }

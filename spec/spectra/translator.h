@@ -97,6 +97,9 @@ private:
     // Declares `d` (a type, define, predicate or pattern of module `m`) as a symbol of `kind`.
     template <class Decl>
     void declare_decl(const Module& m, const Decl& d, Symbol::Kind kind, const Decl* Symbol::*field);
+    // Declares a variable (also a monitor's or counter's) of module `m` and adds its slots.
+    void declare_variable(const Module& m, const std::string& name, const SourcePos& pos, Player player,
+                          const Type& type);
     void collect_symbols();
     void declare_variables();
     Type resolve(const TypeSpec& t, const Scope& scope);
