@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <set>
 #include <stdexcept>
+#include <unordered_map>
 
-#include "solver/compiled_formula.h"
 #include "solver/sys_fixpoint.h"
 
 namespace gr1x {
@@ -48,6 +48,39 @@ Bitset reindex(const Bitset& bits, const std::vector<uint32_t>& kept) {
     return out;
 }
 
+// The droppable safeties by the guard `slot = value -> ...` over a current value, when
+// they have one: at a state only those whose guard holds there (and the unguarded) can be
+// violated.
+class GuardIndex {
+public:
+    GuardIndex(const std::vector<CompiledFormula>& fs, uint32_t num_vars) {
+        for (uint32_t k = 0; k < fs.size(); ++k) {
+            uint32_t slot = 0;
+            int64_t value = 0;
+            if (!fs[k].guard(slot, value) || slot >= num_vars) {
+                unguarded_.push_back(k);
+                continue;
+            }
+            auto it = std::find_if(by_slot_.begin(), by_slot_.end(), [&](const auto& b) { return b.first == slot; });
+            if (it == by_slot_.end()) it = by_slot_.insert(by_slot_.end(), {slot, {}});
+            it->second[value].push_back(k);
+        }
+    }
+    template <class F>
+    void for_each(const int32_t* slots, F&& f) const {
+        for (const uint32_t k : unguarded_) f(k);
+        for (const auto& [slot, by_value] : by_slot_) {
+            const auto it = by_value.find(slots[slot]);
+            if (it != by_value.end())
+                for (const uint32_t k : it->second) f(k);
+        }
+    }
+
+private:
+    std::vector<uint32_t> unguarded_;
+    std::vector<std::pair<uint32_t, std::unordered_map<int64_t, std::vector<uint32_t>>>> by_slot_;
+};
+
 }  // namespace
 
 LabelledArena::LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, const ArenaOptions& options)
@@ -57,28 +90,91 @@ LabelledArena::LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, 
     const auto trans = compile(spec, Part::SysTrans, droppable_.sys_trans);
     const auto init = compile(spec, Part::SysInit, droppable_.sys_init);
     base_ = build_arena(without(spec, droppable_), options);
-    const uint32_t n = base_.num_vars;
-    satisfies_.assign(trans.size(), Bitset(base_.num_edges()));
-    init_satisfies_.assign(init.size(), Bitset(base_.num_states()));
     by_valuation_.resize(base_.num_states());
     for (uint32_t s = 0; s < base_.num_states(); ++s) by_valuation_[s] = s;
     const uint32_t words = base_.codec.words();
     std::sort(by_valuation_.begin(), by_valuation_.end(), [&](uint32_t a, uint32_t b) {
         return packed_less(base_.packed.data() + size_t{a} * words, base_.packed.data() + size_t{b} * words, words);
     });
-    std::vector<int32_t> slots(2 * size_t{n}, 0);
-    for (uint32_t s = 0; s < base_.num_states(); ++s) {
+    label_initial_states(init);
+    label_edges(trans, options.limits);
+    index_labels(static_cast<uint32_t>(trans.size()));
+}
+
+void LabelledArena::label_initial_states(const std::vector<CompiledFormula>& init) {
+    init_satisfies_.assign(init.size(), Bitset(base_.num_states()));
+    std::vector<int32_t> slots(2 * size_t{base_.num_vars}, 0);
+    for (uint32_t s = 0; s < base_.num_states() && !init.empty(); ++s) {
         base_.codec.unpack(base_.packed.data() + size_t{s} * base_.codec.words(), slots.data());
         for (size_t k = 0; k < init.size(); ++k)
             if (init[k].eval(slots.data())) init_satisfies_[k].set(s);
-        if (trans.empty()) continue;
-        for (uint32_t e = base_.edge_begin[base_.move_begin[s]]; e < base_.edge_begin[base_.move_begin[s + 1]]; ++e) {
-            const uint32_t t = base_.edge_target[e];
-            base_.codec.unpack(base_.packed.data() + size_t{t} * base_.codec.words(), slots.data() + n);
-            for (size_t k = 0; k < trans.size(); ++k)
-                if (trans[k].eval(slots.data())) satisfies_[k].set(e);
+    }
+}
+
+/*----------------------------------------------------------------------------------------
+ | Pre: base_ built. Post: label_begin_/labels_ list, for every edge, the droppable safeties
+ | it violates, ascending. A safety is evaluated per edge only at states where its value
+ | depends on the move: where its guard fails, or its current-state part decides it, the
+ | whole state's edges are labelled at once.
+ *--------------------------------------------------------------------------------------*/
+void LabelledArena::label_edges(const std::vector<CompiledFormula>& trans, const ResourceLimits& limits) {
+    const Arena& b = base_;
+    const uint32_t n = b.num_vars;
+    const GuardIndex guards(trans, n);
+    std::vector<bool> current(2 * size_t{n}, false);
+    std::fill(current.begin(), current.begin() + n, true);
+    std::vector<int32_t> slots(2 * size_t{n}, 0);
+    std::vector<std::pair<uint32_t, uint32_t>> pairs;  // (edge, safety) violations of one state
+    std::vector<uint32_t> open;                        // safeties that depend on the move
+    label_begin_.assign(size_t{b.num_edges()} + 1, 0);
+    for (uint32_t s = 0; s < b.num_states(); ++s) {
+        const uint32_t e0 = b.edge_begin[b.move_begin[s]];
+        const uint32_t e1 = b.edge_begin[b.move_begin[s + 1]];
+        b.codec.unpack(b.packed.data() + size_t{s} * b.codec.words(), slots.data());
+        pairs.clear();
+        open.clear();
+        guards.for_each(slots.data(), [&](uint32_t k) {
+            const uint8_t v = trans[k].eval3(slots.data(), current);
+            if (v == 0)
+                for (uint32_t e = e0; e < e1; ++e) pairs.emplace_back(e, k);
+            else if (v == 2)
+                open.push_back(k);
+        });
+        for (uint32_t e = e0; e < e1 && !open.empty(); ++e) {
+            b.codec.unpack(b.packed.data() + size_t{b.edge_target[e]} * b.codec.words(), slots.data() + n);
+            for (const uint32_t k : open)
+                if (!trans[k].eval(slots.data())) pairs.emplace_back(e, k);
+        }
+        std::sort(pairs.begin(), pairs.end());
+        size_t i = 0;
+        for (uint32_t e = e0; e < e1; ++e) {
+            label_begin_[e] = static_cast<uint32_t>(labels_.size());
+            for (; i < pairs.size() && pairs[i].first == e; ++i) labels_.push_back(pairs[i].second);
+        }
+        if (b.bytes() + labels_.bytes() > limits.max_memory_bytes)
+            throw ResourceLimit("beyond --max-memory " + byte_size(limits.max_memory_bytes) +
+                                " while labelling the arena of the core's checks");
+    }
+    label_begin_[b.num_edges()] = static_cast<uint32_t>(labels_.size());
+}
+
+// Post: violator_begin_/violators_ and free_begin_/free_edges_ from the labels.
+void LabelledArena::index_labels(uint32_t num_conjuncts) {
+    const Arena& b = base_;
+    violator_begin_.assign(size_t{num_conjuncts} + 1, 0);
+    for (const uint32_t k : labels_) ++violator_begin_[k + 1];
+    for (uint32_t k = 0; k < num_conjuncts; ++k) violator_begin_[k + 1] += violator_begin_[k];
+    violators_.resize(labels_.size());
+    std::vector<uint32_t> fill(violator_begin_.begin(), violator_begin_.end() - 1);
+    free_begin_.assign(size_t{b.num_moves()} + 1, 0);
+    for (uint32_t m = 0; m < b.num_moves(); ++m) {
+        free_begin_[m] = static_cast<uint32_t>(free_edges_.size());
+        for (uint32_t e = b.edge_begin[m]; e < b.edge_begin[m + 1]; ++e) {
+            if (label_begin_[e] == label_begin_[e + 1]) free_edges_.push_back(e);
+            for (uint32_t l = label_begin_[e]; l < label_begin_[e + 1]; ++l) violators_[fill[labels_[l]]++] = e;
         }
     }
+    free_begin_[b.num_moves()] = static_cast<uint32_t>(free_edges_.size());
 }
 
 std::optional<uint32_t> LabelledArena::find_state(const Valuation& v) const {
@@ -96,8 +192,8 @@ std::optional<uint32_t> LabelledArena::find_state(const Valuation& v) const {
 }
 
 bool LabelledArena::allowed(const std::vector<bool>& keep, uint32_t edge) const {
-    for (size_t k = 0; k < keep.size(); ++k)
-        if (keep[k] && !satisfies_[k].test(edge)) return false;
+    for (uint32_t l = label_begin_[edge]; l < label_begin_[edge + 1]; ++l)
+        if (keep[labels_[l]]) return false;
     return true;
 }
 
@@ -135,11 +231,30 @@ std::vector<Valuation> LabelledArena::starts(const KeptConjuncts& keep, const Va
     return out;
 }
 
-Bitset LabelledArena::allowed_edges(const std::vector<bool>& keep) const {
-    Bitset allowed(base_.num_edges(), true);
-    for (size_t k = 0; k < keep.size(); ++k)
-        if (keep[k]) allowed &= satisfies_[k];
-    return allowed;
+std::vector<uint32_t> LabelledArena::extra_edges(const std::vector<bool>& keep) const {
+    std::vector<uint32_t> out;
+    for (uint32_t k = 0; k < keep.size(); ++k) {
+        if (keep[k]) continue;
+        for (uint32_t v = violator_begin_[k]; v < violator_begin_[k + 1]; ++v)
+            if (allowed(keep, violators_[v])) out.push_back(violators_[v]);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+template <class F>
+void LabelledArena::for_each_allowed(uint32_t m, const std::vector<uint32_t>& extra, F&& f) const {
+    const uint32_t* free = free_edges_.data() + free_begin_[m];
+    const uint32_t* free_end = free_edges_.data() + free_begin_[m + 1];
+    auto x = std::lower_bound(extra.begin(), extra.end(), base_.edge_begin[m]);
+    const auto x_end = std::lower_bound(x, extra.end(), base_.edge_begin[m + 1]);
+    while (free != free_end || x != x_end) {
+        if (x == x_end || (free != free_end && *free < *x))
+            f(*free++);
+        else
+            f(*x++);
+    }
 }
 
 std::vector<Bitset> LabelledArena::kept_goals(const std::vector<bool>& keep) const {
@@ -167,7 +282,7 @@ Arena LabelledArena::filtered(const KeptConjuncts& keep, bool with_states) const
     check_size(keep.sys_init, droppable_.sys_init.size());
     check_size(keep.sys_goals, droppable_.sys_goals.size());
     const Arena& b = base_;
-    const Bitset allowed = allowed_edges(keep.sys_trans);
+    const std::vector<uint32_t> extra = extra_edges(keep.sys_trans);
     const Bitset start = starts(keep.sys_init);
     // The states reachable from the kept starts over the allowed edges, renumbered in order.
     const uint32_t n = b.num_states();
@@ -181,8 +296,8 @@ Arena LabelledArena::filtered(const KeptConjuncts& keep, bool with_states) const
     start.for_each(reach);
     for (size_t h = 0; h < queue.size(); ++h) {
         const uint32_t s = queue[h];
-        for (uint32_t e = b.edge_begin[b.move_begin[s]]; e < b.edge_begin[b.move_begin[s + 1]]; ++e)
-            if (allowed.test(e)) reach(b.edge_target[e]);
+        for (uint32_t m = b.move_begin[s]; m < b.move_begin[s + 1]; ++m)
+            for_each_allowed(m, extra, [&](uint32_t e) { reach(b.edge_target[e]); });
     }
     std::vector<uint32_t> order;  // new id -> base state
     order.reserve(queue.size());
@@ -200,9 +315,10 @@ Arena LabelledArena::filtered(const KeptConjuncts& keep, bool with_states) const
     const uint32_t words = b.codec.words();
     if (with_states) a.packed.reserve(size_t{words} * order.size());
     std::vector<uint32_t> kept;  // new edge -> base edge
-    kept.reserve(b.num_edges());
-    a.edge_target.reserve(b.num_edges());
-    a.edge_move.reserve(b.num_edges());
+    const size_t bound = free_edges_.size() + extra.size();  // the allowed edges, reached or not
+    kept.reserve(bound);
+    a.edge_target.reserve(bound);
+    a.edge_move.reserve(bound);
     a.move_begin.reserve(order.size() + 1);
     for (const uint32_t s : order) {
         if (with_states)
@@ -213,12 +329,11 @@ Arena LabelledArena::filtered(const KeptConjuncts& keep, bool with_states) const
             a.move_state.push_back(id[s]);
             a.move_input.push_back(b.move_input[m]);
             a.edge_begin.push_back(static_cast<uint32_t>(kept.size()));
-            for (uint32_t e = b.edge_begin[m]; e < b.edge_begin[m + 1]; ++e) {
-                if (!allowed.test(e)) continue;
+            for_each_allowed(m, extra, [&](uint32_t e) {
                 kept.push_back(e);
                 a.edge_target.push_back(id[b.edge_target[e]]);
                 a.edge_move.push_back(a.num_moves() - 1);
-            }
+            });
         }
     }
     const auto reached = static_cast<uint32_t>(order.size());

@@ -14,6 +14,8 @@
 
 #include "solver/arena.h"
 #include "solver/bitset.h"
+#include "solver/compiled_formula.h"
+#include "solver/pod_vector.h"
 #include "spec/gr1_spec.h"
 
 namespace gr1x {
@@ -57,7 +59,14 @@ public:
     [[nodiscard]] const DroppableConjuncts& droppable() const { return droppable_; }
 
 private:
-    [[nodiscard]] Bitset allowed_edges(const std::vector<bool>& keep) const;
+    void label_initial_states(const std::vector<CompiledFormula>& init);
+    void label_edges(const std::vector<CompiledFormula>& trans, const ResourceLimits& limits);
+    void index_labels(uint32_t num_conjuncts);
+    // The labelled edges (violating some droppable safety) that violate no kept one, ascending.
+    [[nodiscard]] std::vector<uint32_t> extra_edges(const std::vector<bool>& keep) const;
+    // Calls f(edge) for each edge of move m in `extra` or violating nothing, ascending.
+    template <class F>
+    void for_each_allowed(uint32_t m, const std::vector<uint32_t>& extra, F&& f) const;
     [[nodiscard]] std::vector<Bitset> kept_goals(const std::vector<bool>& keep) const;
     [[nodiscard]] Bitset starts(const std::vector<bool>& keep) const;
     // restrict(); without the states' valuations unless `with_states` (a fixpoint needs none).
@@ -70,7 +79,12 @@ private:
     DroppableConjuncts droppable_;
     Arena base_;
     std::vector<uint32_t> by_valuation_;  // state ids sorted by their packed valuation
-    std::vector<Bitset> satisfies_;       // per droppable safety: the edges satisfying it
+    // Per edge of base_, the droppable safeties (indices into droppable_.sys_trans) it
+    // violates: CSR; per droppable safety the edges violating it, ascending: CSR; per move,
+    // its edges violating none, ascending: CSR.
+    PodVector<uint32_t> label_begin_, labels_;
+    PodVector<uint32_t> violator_begin_, violators_;
+    PodVector<uint32_t> free_begin_, free_edges_;
     std::vector<Bitset> init_satisfies_;  // per droppable initial conjunct: the states satisfying it
     uint32_t num_goals_ = 0;              // SysGoals of the spec (base_ labels every one)
 };
