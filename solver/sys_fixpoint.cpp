@@ -14,11 +14,13 @@ public:
         : a_(a), env_goals_(env_goals), sys_goals_(sys_goals), o_(o) {
         const uint64_t n = a.num_states();
         const uint64_t ranks = o.ranks ? uint64_t{2} * sys_goals.size() * n * 4 : 0;
-        // count_, queue_, about six bitsets over the states, the ranks.
-        working_ = uint64_t{a.num_moves()} * 4 + n * 4 + 6 * (n / 8 + 8) + a.num_edges() / 8 + ranks;
+        // count_, queue_, state_count_, about six bitsets over the states, the ranks.
+        working_ = uint64_t{a.num_moves()} * 4 + n * 8 + 6 * (n / 8 + 8) + a.num_edges() / 8 + ranks;
         if (o_.budget != nullptr) o_.budget->need(0, working_, [] { return std::string("before the fixpoint"); });
         count_.resize(a.num_moves());
         queue_.resize(n);
+        state_count_.resize(n);
+        env_goal_true_ = env_goals.size() == 1 && env_goals[0].count() == env_goals[0].size();
     }
 
     // Chaotic (Gauss-Seidel) iteration of nu Z: Z := Z & muY_j(Z) for j = 0, 1, ... in
@@ -85,6 +87,7 @@ private:
         const uint32_t n = a_.num_states();
         Bitset y(n);
         if (rank != nullptr) std::fill(rank->begin(), rank->end(), 0);
+        if (env_goal_true_) return attractor(z, sys_goals_[j], rank, cell);
         for (uint32_t r = 1;; ++r) {
             bool grew = false;
             for (uint32_t i = 0; i < env_goals_.size(); ++i) {
@@ -158,6 +161,55 @@ private:
         return x;
     }
 
+    /*------------------------------------------------------------------------------------
+     | mu_y when the only environment goal is TRUE: nu X then adds one layer per round (no
+     | edge avoids J^e), so the rounds are the breadth-first layers of the robot's attractor
+     | to the goal edges into Z, computed here in one linear pass. Post: the same Y, rank
+     | (the layer: the round that would add the state) and cell (0) as the rounds give.
+     *----------------------------------------------------------------------------------*/
+    Bitset attractor(const Bitset& z, const Bitset& js, std::vector<uint32_t>* rank, std::vector<uint32_t>* cell) {
+        const uint32_t n = a_.num_states();
+        ++passes_;
+        check_limits();
+        Bitset y(n);
+        uint32_t tail = 0;
+        for (uint32_t s = 0; s < n; ++s) {  // count_[s]: the moves of s without a good edge yet
+            uint32_t open = 0;
+            for (uint32_t m = a_.move_begin[s]; m < a_.move_begin[s + 1]; ++m) {
+                bool good = false;
+                for (uint32_t e = a_.edge_begin[m]; e < a_.edge_begin[m + 1] && !good; ++e)
+                    good = js.test(e) && z.test(a_.edge_target[e]);
+                count_[m] = good ? kHeld : 0;
+                open += good ? 0 : 1;
+            }
+            count_of_state(s) = open;
+            if (open == 0) attract(y, s, 1, rank, tail);
+        }
+        for (uint32_t head = 0; head < tail; ++head) {
+            if ((head & 0xffff) == 0xffff) check_limits();
+            const uint32_t t = queue_[head];
+            const uint32_t layer = rank != nullptr ? (*rank)[t] : 0;
+            for (uint32_t k = a_.rev_begin[t]; k < a_.rev_begin[t + 1]; ++k) {
+                const uint32_t m = a_.edge_move[a_.rev_edge[k]];
+                const uint32_t s = a_.move_state[m];
+                if (count_[m] == kHeld || y.test(s)) continue;
+                count_[m] = kHeld;
+                if (--count_of_state(s) == 0) attract(y, s, layer + 1, rank, tail);
+            }
+        }
+        if (cell != nullptr)
+            y.for_each([&](uint32_t s) { (*cell)[s] = 0; });
+        return y;
+    }
+
+    void attract(Bitset& y, uint32_t s, uint32_t layer, std::vector<uint32_t>* rank, uint32_t& tail) {
+        y.set(s);
+        if (rank != nullptr) (*rank)[s] = layer;
+        queue_[tail++] = s;
+    }
+
+    uint32_t& count_of_state(uint32_t s) { return state_count_[s]; }
+
     // nu Z. cox(Z): nu X with every edge good through X alone (no goal, Y empty).
     Bitset safe_region() {
         const Bitset none(a_.num_edges());
@@ -181,6 +233,8 @@ private:
     const SysFixpointOptions& o_;
     std::vector<uint32_t> count_;
     std::vector<uint32_t> queue_;
+    std::vector<uint32_t> state_count_;  // attractor(): per state, its moves without a good edge
+    bool env_goal_true_ = false;         // one environment goal, TRUE: mu_y is an attractor
     uint64_t passes_ = 0;
     uint64_t working_ = 0;
 };
