@@ -3,13 +3,14 @@
 
 #include <chrono>
 #include <iomanip>
-#include <sstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "cli/common.h"
 #include "explain/explanation.h"
 #include "explain/html_report.h"
+#include "explain/repair.h"
 #include "explain/report.h"
 
 namespace gr1x::cli {
@@ -25,7 +26,32 @@ struct ExplainCli {
     bool coarse = false;
     std::string dump_cnf;
     std::string html;
+    uint32_t fixes = 3;
 };
+
+// The --stats table of explain: the solve, the explanation (whatever was not the solve's
+// phases up to `explained`), and the repair suggestions.
+RunStats explain_stats(const Explanation& e, double parse_seconds, double explained_seconds,
+                       const std::optional<RepairSearch>& fixes) {
+    RunStats st = run_stats(parse_seconds, e.result.stats, "counterstrategy + diagnosis");
+    const SolveStats& v = e.result.stats;
+    st.explanation_seconds =
+        explained_seconds - parse_seconds - v.arena_seconds - v.fixpoint_seconds - v.extraction_seconds;
+    const ExplainStats& x = e.stats;
+    std::ostringstream detail;
+    detail << std::fixed << std::setprecision(3) << "SAT core " << x.core_seconds << " s (" << with_commas(e.sat_calls)
+           << " SAT calls, " << with_commas(x.clauses) << " clauses, the largest query " << with_commas(x.largest_query)
+           << "), checks " << x.check_seconds << " s ("
+           << e.verify_checks + (e.minimal ? e.minimal->realizability_checks : 0) << " realizability checks, "
+           << x.arena_builds << " arena builds)";
+    st.explanation_detail = detail.str();
+    if (fixes) {
+        st.repair_seconds = fixes->seconds;
+        st.repair_detail = std::to_string(fixes->repairs.size()) + " verified of " + std::to_string(fixes->candidates) +
+                           " candidates checked" + (fixes->bounded ? " (bounded)" : "");
+    }
+    return st;
+}
 }  // namespace
 
 Command add_explain(CLI::App& app) {
@@ -53,6 +79,10 @@ Command add_explain(CLI::App& app) {
     cmd->add_option("--dump-cnf", o->dump_cnf, "write every SAT query as DIMACS into this folder");
     cmd->add_option("--html", o->html,
                     "also write a self-contained HTML report here: the map, the core, the trap step by step");
+    cmd->add_option(
+        "--fixes", o->fixes,
+        "'How to fix it': show up to N verified repair suggestions, as gr1x repair gives them "
+        "(default 3; at most 4 N candidates are checked, each about the cost of a gr1x check; 0 skips them)");
     return {cmd, [o] {
                 const auto start = std::chrono::steady_clock::now();
                 const Gr1Spec spec = load(o->common);
@@ -70,29 +100,21 @@ Command add_explain(CLI::App& app) {
                 eo.coarse = o->coarse;
                 eo.dump_cnf_dir = o->dump_cnf;
                 const Explanation e = explain(spec, eo);
+                const double explained_seconds = seconds_since(start);
+                RepairOptions ro;
+                ro.solve = eo.solve;
+                ro.max = o->fixes;
+                ro.max_candidates = 4 * o->fixes;  // each check costs about one `gr1x check` of the file
+                const std::optional<RepairSearch> fixes = how_to_fix(o->common.file, spec, e, ro);
                 clear_progress(eo.solve);
-                if (o->common.stats) {
-                    RunStats st = run_stats(parse_seconds, e.result.stats, "counterstrategy + diagnosis");
-                    const SolveStats& v = e.result.stats;
-                    st.explanation_seconds = seconds_since(start) - parse_seconds - v.arena_seconds -
-                                             v.fixpoint_seconds - v.extraction_seconds;
-                    const ExplainStats& x = e.stats;
-                    std::ostringstream detail;
-                    detail << std::fixed << std::setprecision(3) << "SAT core " << x.core_seconds << " s ("
-                           << with_commas(e.sat_calls) << " SAT calls, " << with_commas(x.clauses)
-                           << " clauses, the largest query " << with_commas(x.largest_query) << "), checks "
-                           << x.check_seconds << " s (" << e.verify_checks + (e.minimal ? e.minimal->realizability_checks : 0)
-                           << " realizability checks, " << x.arena_builds << " arena builds)";
-                    st.explanation_detail = detail.str();
-                    print_stats(std::cerr, st);
-                }
-                if (!o->html.empty()) write_file(o->html, html_report(spec, e));
+                if (o->common.stats) print_stats(std::cerr, explain_stats(e, parse_seconds, explained_seconds, fixes));
+                if (!o->html.empty()) write_file(o->html, html_report(spec, e, {}, fixes ? &*fixes : nullptr));
                 if (o->common.json) {
-                    nlohmann::json j = json_report(spec, e);
+                    nlohmann::json j = json_report(spec, e, fixes ? &*fixes : nullptr);
                     j["warnings"] = spec.warnings;
                     std::cout << json_text(j) << "\n";
                 } else {
-                    std::cout << text_report(spec, e, isatty(STDOUT_FILENO) != 0);
+                    std::cout << text_report(spec, e, isatty(STDOUT_FILENO) != 0, fixes ? &*fixes : nullptr);
                 }
                 return e.result.realizable ? kRealizable : kUnrealizable;
             }};

@@ -7,6 +7,7 @@
 #include "cli/common.h"
 #include "explain/explanation.h"
 #include "explain/repair.h"
+#include "explain/repair_report.h"
 #include "spec/ltlmop/spec_file.h"
 #include "spec/text_file.h"
 
@@ -21,43 +22,8 @@ struct RepairCli {
     std::string output;
 };
 
-nlohmann::json edit_json(const FileEdit& ed) {
-    return {{"action", ed.remove ? "remove" : "add"},
-            {"part", part_name(ed.part)},
-            {"line", ed.remove ? nlohmann::json(ed.line) : nlohmann::json(nullptr)},
-            {"text", ed.text}};
-}
-
-nlohmann::json search_json(const RepairSearch& s) {
-    nlohmann::json rs = nlohmann::json::array();
-    for (const Repair& r : s.repairs) {
-        nlohmann::json edits = nlohmann::json::array();
-        for (const FileEdit& ed : r.edits) edits.push_back(edit_json(ed));
-        rs.push_back({{"kind", repair_kind_name(r.kind)},
-                      {"summary", r.summary},
-                      {"cost", r.cost},
-                      {"restriction", r.restriction},
-                      {"edits", edits}});
-    }
-    return {{"realizable", false}, {"repairs", rs}, {"candidates_checked", s.candidates}, {"rejected", s.rejected}};
-}
-
 void print_search(std::ostream& out, const RepairSearch& s) {
-    out << "Unrealizable. " << s.repairs.size() << " verified repair" << (s.repairs.size() == 1 ? "" : "s") << " ("
-        << s.candidates << " candidate" << (s.candidates == 1 ? "" : "s") << " checked, " << s.rejected
-        << " rejected: not realizable, only vacuously so, or not accepted by the reader)";
-    out << (s.repairs.empty() ? ".\n" : ":\n");
-    for (size_t k = 0; k < s.repairs.size(); ++k) {
-        const Repair& r = s.repairs[k];
-        out << "\n" << k + 1 << ". [" << repair_kind_name(r.kind) << "] " << r.summary << "\n";
-        for (const FileEdit& ed : r.edits) {
-            if (ed.remove)
-                out << "   remove line " << ed.line << ": " << ed.text << "\n";
-            else
-                out << "   add (" << part_name(ed.part) << "): " << ed.text << "\n";
-        }
-        out << "   cost: " << r.cost << "\n";
-    }
+    out << "Unrealizable. " << repair_list_text(s);
     if (!s.repairs.empty()) out << "\nApply one with: gr1x repair FILE --apply K -o OUT\n";
 }
 
@@ -105,7 +71,8 @@ Command add_repair(CLI::App& app) {
                                               : text);
                 }
                 if (o->common.json) {
-                    nlohmann::json j = e.result.realizable ? nlohmann::json{{"realizable", true}} : search_json(s);
+                    nlohmann::json j{{"realizable", e.result.realizable}};
+                    if (!e.result.realizable) j.update(repair_json(s));
                     j["warnings"] = spec.warnings;
                     std::cout << json_text(j) << "\n";
                 } else if (e.result.realizable) {

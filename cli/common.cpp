@@ -241,8 +241,11 @@ void print_stats(std::ostream& out, const RunStats& s) {
     if (!s.extraction_phase.empty()) stats_line(out, s.extraction_phase, v.extraction_seconds, "");
     const double explanation = std::max(0.0, s.explanation_seconds);
     if (s.explanation_seconds >= 0) stats_line(out, "explanation", explanation, s.explanation_detail);
+    const double repairs = std::max(0.0, s.repair_seconds);
+    if (s.repair_seconds >= 0) stats_line(out, "repair suggestions", repairs, s.repair_detail);
     stats_line(out, "total",
-               s.parse_seconds + v.arena_seconds + v.fixpoint_seconds + v.extraction_seconds + explanation, "");
+               s.parse_seconds + v.arena_seconds + v.fixpoint_seconds + v.extraction_seconds + explanation + repairs,
+               "");
     out << "  peak memory " << std::fixed << std::setprecision(1) << static_cast<double>(s.peak_rss_kb) / 1024.0
         << " MiB (" << with_commas(s.peak_rss_kb) << " KiB, getrusage ru_maxrss)";
     if (v.edges > 0)

@@ -72,6 +72,8 @@ struct RunStats {
     uint64_t peak_rss_kb = 0;         // getrusage(RUSAGE_SELF) ru_maxrss
     double explanation_seconds = -1;  // explain: cores, their verification, minimization (< 0: none)
     std::string explanation_detail;   // explain: what the explanation's time went to
+    double repair_seconds = -1;       // explain: the "How to fix it" suggestions and their checks (< 0: none)
+    std::string repair_detail;
 };
 // RunStats of a solve that took `parse_seconds` to load; peak memory read now.
 RunStats run_stats(double parse_seconds, const SolveStats& solve, std::string extraction_phase);

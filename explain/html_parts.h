@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "explain/html_report.h"
+#include "explain/repair.h"
 #include "spec/gr1_spec.h"
 
 namespace gr1x::html {
@@ -41,11 +42,24 @@ struct GroupedGraph {
     std::string noun;                       // "counterstrategy" or "controller"
 };
 
+// A place drawn on the map: its key and the values it fixes (-1: any value; a piece of the
+// workspace fixes only the robot's location).
+struct Place {
+    std::string key;
+    Valuation state;
+};
+
 // The map keys a step is highlighted by: a region name, or "s<i>" for state i of a state map.
 struct MapDrawing {
     std::string svg;                     // an <svg id="map"> element, or a summary <div id="map">
     std::vector<std::string> step_keys;  // the key of each trap step
+    std::vector<Place> places;           // every keyed element, in drawing order
 };
+
+// The keys of the places where one of `situations` can hold: each literal of its state is
+// the place's value (or the place leaves that variable open). A situation without a state
+// holds everywhere.
+std::vector<std::string> situation_keys(const MapDrawing& m, const std::vector<Situation>& situations);
 
 // The region polygons of the workspace, scaled into the view box (LTLMoP's y grows downward,
 // as SVG's does), with names at the centroids, trap regions marked, the cycle drawn.

@@ -334,6 +334,58 @@ std::string graph_section(const html::GroupedGraph& g, const HtmlOptions& o) {
            html::strategy_graph_svg(g, o.max_drawn_nodes) + "</section>\n";
 }
 
+// The map keys where a repair acts: an environment goal where the trap holds its input, a
+// removed sentence everywhere, an added assumption where its situations can hold.
+std::vector<std::string> repair_keys(const Repair& r, const html::MapDrawing& m) {
+    std::vector<std::string> out;
+    if (r.kind == RepairKind::EnvGoal) {
+        for (const std::string& k : m.step_keys)
+            if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
+        return out;
+    }
+    if (r.kind == RepairKind::DropGuarantee) {
+        for (const html::Place& p : m.places) out.push_back(p.key);
+        return out;
+    }
+    return html::situation_keys(m, r.situations);
+}
+
+std::string where_text(const Repair& r, size_t keys, size_t places) {
+    const std::string n = std::to_string(keys) + " of the " + std::to_string(places) + " places on the map";
+    if (r.kind == RepairKind::EnvGoal) return "where the trap holds it (" + n + "), outlined in green";
+    if (r.kind == RepairKind::DropGuarantee) return "everywhere (" + n + ")";
+    return "it restricts the environment in " + n + ", outlined in green";
+}
+
+std::string fix_html(const Repair& r, size_t index, const html::MapDrawing& m) {
+    const std::vector<std::string> keys = repair_keys(r, m);
+    std::ostringstream out;
+    out << "<li class=\"fix\" data-keys=\"" << escape(nlohmann::json(keys).dump()) << "\"><label><input type=\"radio\" "
+        << "name=\"fix\" value=\"" << index << "\"" << (index == 0 ? " checked" : "") << "> <b>["
+        << repair_kind_name(r.kind) << "]</b> " << escape(r.summary) << "</label>\n";
+    for (const FileEdit& ed : r.edits)
+        out << "<div class=\"edit\">" << (ed.remove ? "remove line " + std::to_string(ed.line) : "add") << ": <code>"
+            << escape(ed.text) << "</code></div>\n";
+    out << "<div class=\"cost\">cost: " << escape(r.cost)
+        << "</div>\n<div class=\"acts\">on the map: " << escape(where_text(r, keys.size(), m.places.size()))
+        << "</div></li>\n";
+    return out.str();
+}
+
+std::string fixes_section(const RepairSearch& s, const html::MapDrawing& m) {
+    std::ostringstream out;
+    out << "<section id=\"fixes\"><h2>How to fix it</h2>\n<p>" << s.repairs.size() << " verified repair"
+        << (s.repairs.size() == 1 ? "" : "s") << " (" << s.candidates
+        << " candidates checked: each edited file, read back, is realizable and not vacuously so). "
+        << (s.repairs.empty() ? ""
+                              : "Choose one to see on the map where it acts; apply it with <code>gr1x repair "
+                                "FILE --apply K -o OUT</code>.")
+        << "</p>\n<ol id=\"fix-list\">\n";
+    for (size_t k = 0; k < s.repairs.size(); ++k) out << fix_html(s.repairs[k], k, m);
+    out << "</ol></section>\n";
+    return out.str();
+}
+
 }  // namespace
 
 Trap trap_of(const Gr1Spec& spec, const Explanation& e, const HtmlOptions& options) {
@@ -342,13 +394,15 @@ Trap trap_of(const Gr1Spec& spec, const Explanation& e, const HtmlOptions& optio
     return livelock_trap(spec, e, options);
 }
 
-std::string html_report(const Gr1Spec& spec, const Explanation& e, const HtmlOptions& options) {
+std::string html_report(const Gr1Spec& spec, const Explanation& e, const HtmlOptions& options,
+                        const RepairSearch* fixes) {
     const Trap t = trap_of(spec, e, options);
     html::GroupedGraph g;
     if (e.result.counterstrategy) g = counterstrategy_view(spec, *e.result.counterstrategy, e, options);
     const html::MapDrawing m = map_of(spec, g, t, options);
     std::string body = witness_section(spec, e) + "<div class=\"columns\">" + map_section(spec, m) +
-                       trap_section(t, m.step_keys) + "</div>\n" + spec_section(spec, &e);
+                       trap_section(t, m.step_keys) + "</div>\n" + (fixes ? fixes_section(*fixes, m) : "") +
+                       spec_section(spec, &e);
     if (!g.nodes.empty()) body += graph_section(g, options);
     return page(spec, std::string("gr1x: ") + (e.result.realizable ? "realizable" : "why there is no controller"),
                 body);

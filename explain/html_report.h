@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "explain/explanation.h"
+#include "explain/repair.h"
 #include "solver/strategy.h"
 #include "spec/gr1_spec.h"
 
@@ -45,8 +46,10 @@ struct Trap {
 // Explanation::trap_nodes (graph/preventing_cycles.h), from its smallest node.
 [[nodiscard]] Trap trap_of(const Gr1Spec& spec, const Explanation& e, const HtmlOptions& options = {});
 
-// The report of `gr1x explain --html` (realizable specs get the map and the text only).
-[[nodiscard]] std::string html_report(const Gr1Spec& spec, const Explanation& e, const HtmlOptions& options = {});
+// The report of `gr1x explain --html` (realizable specs get the map and the text only); with
+// `fixes`, a "How to fix it" section whose chosen suggestion is outlined on the map where it acts.
+[[nodiscard]] std::string html_report(const Gr1Spec& spec, const Explanation& e, const HtmlOptions& options = {},
+                                      const RepairSearch* fixes = nullptr);
 // The report of `gr1x synth --html`: the map, the specification and the controller.
 [[nodiscard]] std::string html_controller_report(const Gr1Spec& spec, const Strategy& s,
                                                  const HtmlOptions& options = {});

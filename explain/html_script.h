@@ -4,7 +4,9 @@
 // <li class="step"> items; the current step's data-key marks the map element(s) with the
 // same data-key, and its data-node the graph node, with the class "current". When the page
 // is opened with #selftest, it clicks "next" once and writes what it observed into
-// <pre id="selftest"> as JSON (for the headless-browser test).
+// <pre id="selftest"> as JSON (for the headless-browser test). Choosing a suggestion of
+// "How to fix it" (<li class="fix" data-keys="[...]">) marks the map elements with those
+// keys "restricted"; the first is chosen on load, the self-test also chooses the last.
 #pragma once
 
 namespace gr1x::html {
@@ -53,6 +55,10 @@ svg { background: #fff; border: 1px solid #ccc; max-width: 100%; height: auto; }
 .controls button { font-size: 1em; padding: 0.3em 0.8em; }
 #steps { padding-left: 1.2em; min-width: 22em; } .where { font-weight: bold; color: #d00000; }
 .vals { font-family: ui-monospace, monospace; }
+.region.restricted, .region.piece.restricted { stroke: #1a7f37; stroke-width: 5; stroke-dasharray: none; }
+.state.restricted { stroke: #1a7f37; stroke-width: 5; } tr.restricted { outline: 3px solid #1a7f37; }
+#fix-list .fix { margin: 0.4em 0; } #fix-list .fix.chosen { background: #e6f4ea; }
+#fix-list .edit, #fix-list .cost, #fix-list .acts { margin-left: 1.6em; font-size: 0.92em; }
 table.summary-table { border-collapse: collapse; } .summary-table td, .summary-table th { border: 1px solid #ccc; padding: 2px 8px; }
 )css";
 
@@ -99,8 +105,24 @@ inline constexpr const char* kScript = R"js(
     timer = setInterval(function () { show(current + 1); }, 1000);
     b.textContent = 'pause';
   });
+  function showFix(li) {
+    var keys = JSON.parse(li.getAttribute('data-keys') || '[]');
+    each('#map [data-key]', function (e) {
+      e.classList.toggle('restricted', keys.indexOf(e.getAttribute('data-key')) >= 0);
+    });
+    each('#fix-list .fix', function (f) { f.classList.toggle('chosen', f === li); });
+  }
+  var fixes = Array.prototype.slice.call(document.querySelectorAll('#fix-list .fix'));
+  fixes.forEach(function (li) {
+    var radio = li.querySelector('input');
+    if (radio) radio.addEventListener('change', function () { showFix(li); });
+  });
+  function restricted() { return document.querySelectorAll('#map .restricted').length; }
   show(0);
+  if (fixes.length > 0) showFix(fixes[0]);
   if (location.hash === '#selftest') {
+    var restrictedFirst = restricted();
+    if (fixes.length > 1) fixes[fixes.length - 1].querySelector('input').click();
     var before = highlighted(), next = document.getElementById('next');
     if (next) next.click();
     var report = {
@@ -112,7 +134,10 @@ inline constexpr const char* kScript = R"js(
       regions: document.querySelectorAll('#map .region').length,
       core_lines: document.querySelectorAll('#spec-core .line.core').length,
       goal_lines: document.querySelectorAll('#spec-core .line.goal').length,
-      buttons: ['prev', 'next', 'play'].filter(function (id) { return !!document.getElementById(id); }).length
+      buttons: ['prev', 'next', 'play'].filter(function (id) { return !!document.getElementById(id); }).length,
+      fixes: fixes.length,
+      restricted_first: restrictedFirst,
+      restricted_last: restricted()
     };
     if (timer) clearInterval(timer);
     var pre = document.getElementById('selftest');

@@ -1,8 +1,11 @@
 #include "explain/repair.h"
 
+#include <chrono>
+
 #include "explain/repair_candidates.h"
 #include "explain/repair_text.h"
 #include "spec/load.h"
+#include "spec/text_file.h"
 
 namespace gr1x {
 
@@ -16,8 +19,12 @@ std::string_view repair_kind_name(RepairKind k) {
     return "?";
 }
 
+bool repairable(const Gr1Spec& spec) {
+    return spec.format == InputFormat::Ltlmop || spec.format == InputFormat::StructuredSlugs;
+}
+
 void check_repairable(const Gr1Spec& spec) {
-    if (spec.format == InputFormat::Slugsin)
+    if (!repairable(spec))
         throw SourceError(SourcePos{spec.source, 0, 0}, "repairs are written in LTLMoP or structuredslugs files",
                           "a slugsin file can be exported first: gr1x export --to structuredslugs");
 }
@@ -45,11 +52,22 @@ bool repaired(const std::string& path, const std::string& text, const SolveOptio
 RepairSearch suggest_repairs(const std::string& path, std::string_view text, const Gr1Spec& spec, const Explanation& e,
                              const RepairOptions& options) {
     check_repairable(spec);
+    const auto start = std::chrono::steady_clock::now();
     RepairSearch out;
     if (e.result.realizable) return out;
     for (const RepairCandidate& c : repair_candidates(spec, e)) {
-        if (out.repairs.size() >= options.max || out.candidates >= options.max_candidates) break;
-        Repair r{c.kind, repair_edits(spec, text, c), repair_summary(spec, c), repair_cost(spec, c), c.restriction, {}};
+        if (out.repairs.size() >= options.max) break;
+        if (out.candidates >= options.max_candidates) {
+            out.bounded = true;
+            break;
+        }
+        Repair r{c.kind,
+                 repair_edits(spec, text, c),
+                 repair_summary(spec, c),
+                 repair_cost(spec, c),
+                 c.restriction,
+                 c.situations,
+                 {}};
         if (r.edits.empty()) continue;
         r.edited_text = apply_edits(text, spec, r.edits, r.summary);
         ++out.candidates;
@@ -58,7 +76,14 @@ RepairSearch suggest_repairs(const std::string& path, std::string_view text, con
         else
             ++out.rejected;
     }
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return out;
+}
+
+std::optional<RepairSearch> how_to_fix(const std::string& path, const Gr1Spec& spec, const Explanation& e,
+                                       const RepairOptions& options) {
+    if (e.result.realizable || !repairable(spec) || options.max == 0) return std::nullopt;
+    return suggest_repairs(path, read_text_file(path, SourcePos{path, 0, 0}), spec, e, options);
 }
 
 }  // namespace gr1x

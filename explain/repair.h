@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,6 +25,20 @@ enum class RepairKind : uint8_t {
 // "env-goal", "env-safety", "env-init", "drop-guarantee"
 std::string_view repair_kind_name(RepairKind k);
 
+// `var` has `value` (in the current state, or in the next one for a situation's input).
+struct Literal {
+    uint32_t var = 0;
+    int32_t value = 0;
+    friend auto operator<=>(const Literal&, const Literal&) = default;
+};
+
+// A state (current values) and the environment's next input; either may be empty.
+struct Situation {
+    std::vector<Literal> state;
+    std::vector<Literal> input;
+    friend auto operator<=>(const Situation&, const Situation&) = default;
+};
+
 // One change of the file. An addition appends `text` to the part it belongs to; a removal
 // comments out the file line `line` (1-based).
 struct FileEdit {
@@ -36,9 +51,12 @@ struct FileEdit {
 struct Repair {
     RepairKind kind = RepairKind::EnvGoal;
     std::vector<FileEdit> edits;
-    std::string summary;      // what the change says, in words
-    std::string cost;         // what it rules out or gives up, in words
-    double restriction = 0;   // share of the (state, input) situations an added assumption rules out
+    std::string summary;     // what the change says, in words
+    std::string cost;        // what it rules out or gives up, in words
+    double restriction = 0;  // share of the (state, input) situations an added assumption rules out
+    // Where it acts: the situations an added assumption rules out (EnvGoal: the input it may
+    // not hold forever), none for a removal (it acts everywhere).
+    std::vector<Situation> situations;
     std::string edited_text;  // the whole file with the edits applied
 };
 
@@ -52,6 +70,8 @@ struct RepairSearch {
     std::vector<Repair> repairs;  // verified, best first
     uint32_t candidates = 0;      // candidates checked
     uint32_t rejected = 0;        // of those: not realizable, only vacuously so, or not read back
+    bool bounded = false;         // max_candidates stopped the search before `max` repairs were found
+    double seconds = 0;           // time spent (candidates and their checks)
 };
 
 // Preconditions: `spec` was read from the file `path` whose content is `text` (an LTLMoP
@@ -63,5 +83,12 @@ RepairSearch suggest_repairs(const std::string& path, std::string_view text, con
 
 // Throws SourceError when repairs cannot be written in this format (slugsin).
 void check_repairable(const Gr1Spec& spec);
+// The same as a question: can repairs of `spec` be written in its own syntax?
+bool repairable(const Gr1Spec& spec);
+
+// The "How to fix it" part of explain's reports: suggest_repairs on the file `path` (read
+// again), or nothing when the spec is realizable or its format cannot be written.
+std::optional<RepairSearch> how_to_fix(const std::string& path, const Gr1Spec& spec, const Explanation& e,
+                                       const RepairOptions& options);
 
 }  // namespace gr1x

@@ -12,20 +12,6 @@
 
 namespace gr1x {
 
-// `var` has `value` (in the current state, or in the next one for a situation's input).
-struct Literal {
-    uint32_t var = 0;
-    int32_t value = 0;
-    friend auto operator<=>(const Literal&, const Literal&) = default;
-};
-
-// A state (current values) and the environment's next input; either may be empty.
-struct Situation {
-    std::vector<Literal> state;
-    std::vector<Literal> input;
-    friend auto operator<=>(const Situation&, const Situation&) = default;
-};
-
 struct RepairCandidate {
     RepairKind kind = RepairKind::EnvGoal;
     // EnvSafety: each situation is ruled out (the environment never gives `input` after

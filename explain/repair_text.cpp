@@ -174,17 +174,32 @@ std::string repair_summary(const Gr1Spec& spec, const RepairCandidate& c) {
 
 std::string repair_cost(const Gr1Spec& spec, const RepairCandidate& c) {
     if (c.kind == RepairKind::DropGuarantee) {
-        const Part p = c.part;
-        return p == Part::SysGoals  ? "the robot no longer has to reach this goal"
-               : p == Part::SysInit ? "the robot may start in more situations"
-                                    : "the robot no longer has to keep this rule";
+        const Provenance& p = spec.part(c.part)[c.index].provenance;
+        const std::string what = "'" + p.sentence + "'";
+        return c.part == Part::SysGoals
+                   ? "the robot no longer has to reach " + what + ": runs that never do are allowed"
+               : c.part == Part::SysInit ? "the robot may also start where " + what + " does not hold"
+                                         : "the robot no longer has to keep " + what + ", anywhere";
     }
-    if (c.kind == RepairKind::EnvInit) return "it rules out " + percent(c.restriction) + " of the environment's starts";
+    std::vector<std::string> runs;
+    for (const Situation& s : c.situations) {
+        const std::string in = join(words(spec, s.input, Words::Summary), " and ");
+        if (c.kind == RepairKind::EnvGoal)
+            runs.push_back("the environment keeps " + in + " from some point on");
+        else if (c.kind == RepairKind::EnvInit)
+            runs.push_back("the environment starts with " + in);
+        else
+            runs.push_back("the environment gives " + in +
+                           (s.state.empty()
+                                ? ""
+                                : " right after a state with " + join(words(spec, s.state, Words::Summary), " and ")));
+    }
+    const std::string ruled_out = "runs in which " + join(runs, ", or ") + " are ruled out";
+    if (c.kind == RepairKind::EnvInit)
+        return ruled_out + " (" + percent(c.restriction) + " of the environment's starts)";
     if (c.kind == RepairKind::EnvGoal)
-        return "it rules out no single move of the environment, only holding this forever (it holds in " +
-               percent(c.restriction) + " of the environment's inputs)";
-    (void)spec;
-    return "it rules out " + percent(c.restriction) + " of the environment's moves (a state and the next input)";
+        return ruled_out + "; no single move is (" + percent(c.restriction) + " of the environment's inputs give it)";
+    return ruled_out + " (" + percent(c.restriction) + " of the environment's moves: a state and the next input)";
 }
 
 std::string apply_edits(std::string_view text, const Gr1Spec& spec, const std::vector<FileEdit>& edits,

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "explain/core_check.h"
+#include "explain/repair_report.h"
 #include "solver/export/strategy_export.h"
 #include "spec/text_file.h"
 
@@ -103,6 +104,10 @@ std::string situation(const Gr1Spec& spec, const Valuation& v, Player who) {
     return where + (on.empty() ? "" : std::string(where.empty() ? "" : ", ") + "with " + join(on, ", "));
 }
 
+std::string fixes_text(const RepairSearch* fixes) {
+    return fixes ? "\nHow to fix it: " + repair_list_text(*fixes) : "";
+}
+
 }  // namespace
 
 std::vector<MarkedLine> marked_lines(const Gr1Spec& spec, const CoreSet& core) {
@@ -156,12 +161,12 @@ std::vector<std::string> witness(const Gr1Spec& spec, const Explanation& e) {
     return out;
 }
 
-std::string text_report(const Gr1Spec& spec, const Explanation& e, bool colour) {
+std::string text_report(const Gr1Spec& spec, const Explanation& e, bool colour, const RepairSearch* fixes) {
     std::ostringstream out;
     const Diagnosis& d = *e.result.diagnosis;
     out << d.summary << "\n";
     for (const auto& f : d.findings) out << "  analysis: " << f << "\n";
-    if (!e.explained) return out.str();
+    if (!e.explained) return out.str() + fixes_text(fixes);
     const char* red = colour ? "\033[1;31m" : "";
     const char* yellow = colour ? "\033[1;33m" : "";
     const char* dim = colour ? "\033[2m" : "";
@@ -197,10 +202,10 @@ std::string text_report(const Gr1Spec& spec, const Explanation& e, bool colour) 
         out << "The earlier method would highlight " << lines_text(lines_of(spec, Part::SysTrans, e.coarse->safety))
             << " plus the goal.\n";
     for (const auto& n : e.notes) out << dim << "note: " << n << off << "\n";
-    return out.str();
+    return out.str() + fixes_text(fixes);
 }
 
-nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e) {
+nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e, const RepairSearch* fixes) {
     const Diagnosis& d = *e.result.diagnosis;
     auto sentences = [&](const CoreSet& c) {
         nlohmann::json list = nlohmann::json::array();
@@ -263,6 +268,7 @@ nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e) {
                           {"realizability_checks", e.all_cores->realizability_checks}};
     }
     if (e.coarse) j["coarse"] = {{"sentences", sentences(*e.coarse)}};
+    if (fixes) j["how_to_fix"] = repair_json(*fixes);
     return j;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "explain/explanation.h"
+#include "explain/repair.h"
 
 namespace gr1x {
 
@@ -26,7 +27,8 @@ std::vector<MarkedLine> marked_lines(const Gr1Spec& spec, const CoreSet& core);
 // the explanation relies on.
 std::vector<std::string> witness(const Gr1Spec& spec, const Explanation& e);
 
-std::string text_report(const Gr1Spec& spec, const Explanation& e, bool colour);
-nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e);
+// With `fixes`, the reports end with "How to fix it": the verified repair suggestions.
+std::string text_report(const Gr1Spec& spec, const Explanation& e, bool colour, const RepairSearch* fixes = nullptr);
+nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e, const RepairSearch* fixes = nullptr);
 
 }  // namespace gr1x

@@ -291,6 +291,8 @@ MapDrawing workspace_map(const Workspace& ws, const Trap& trap) {
         const Piece& p = ws.pieces[k];
         const Eigen::Vector2d c = frame(centroid(p.outline.polygon));
         centres[p.label] = c;
+        m.places.push_back({p.label, Valuation(ws.location_var + 1, -1)});
+        m.places.back().state[ws.location_var] = static_cast<int32_t>(k);
         const bool trapped = trap_pieces.count(p.label) > 0;
         const std::string cls = classes("region", trapped, p.label == first) + (ws.decomposed ? " piece" : "");
         svg << piece_svg(ws, k, frame, cls, c);
@@ -318,7 +320,8 @@ struct StateSet {
     }
 };
 
-std::string summary_map(const Gr1Spec& spec, const StateSet& set, const std::vector<std::string>& keys) {
+std::string summary_map(const Gr1Spec& spec, const StateSet& set, const std::vector<std::string>& keys,
+                        std::vector<Place>& places) {
     std::ostringstream out;
     out << "<div id=\"map\"><p>" << set.states.size()
         << " states: too many to draw. The states of the trap:</p>\n<table class=\"summary-table\">"
@@ -327,6 +330,7 @@ std::string summary_map(const Gr1Spec& spec, const StateSet& set, const std::vec
     for (size_t k = 0; k < keys.size(); ++k) {
         if (!seen.insert(keys[k]).second) continue;
         const uint32_t i = static_cast<uint32_t>(std::stoul(keys[k].substr(1)));
+        places.push_back({keys[k], set.states[i]});
         out << "<tr class=\"state" << (k == 0 ? " current" : "") << "\" data-key=\"" << keys[k] << "\"><td>" << keys[k]
             << "</td><td>" << escape(valuation_text(spec, set.states[i])) << "</td></tr>\n";
     }
@@ -353,7 +357,7 @@ MapDrawing state_map(const Gr1Spec& spec, const GroupedGraph& g, const Trap& tra
     }
     layout.vertices = static_cast<uint32_t>(set.states.size());
     if (set.states.size() > max_nodes) {
-        m.svg = summary_map(spec, set, m.step_keys);
+        m.svg = summary_map(spec, set, m.step_keys, m.places);
         return m;
     }
     const std::vector<Eigen::Vector2d> pts = mds_layout(layout);
@@ -378,6 +382,7 @@ MapDrawing state_map(const Gr1Spec& spec, const GroupedGraph& g, const Trap& tra
     const std::string first = m.step_keys.empty() ? "" : m.step_keys.front();
     for (uint32_t i = 0; i < at.size(); ++i) {
         const std::string key = "s" + std::to_string(i);
+        m.places.push_back({key, set.states[i]});
         svg << "<circle class=\"" << classes("state", trap_states.count(i) > 0, key == first) << "\" data-key=\"" << key
             << "\" data-cx=\"" << num(at[i].x()) << "\" data-cy=\"" << num(at[i].y()) << "\" cx=\"" << num(at[i].x())
             << "\" cy=\"" << num(at[i].y()) << "\" r=\"9\"><title>" << key << ": "
@@ -388,6 +393,24 @@ MapDrawing state_map(const Gr1Spec& spec, const GroupedGraph& g, const Trap& tra
     svg << "<text id=\"callout\" class=\"callout\"></text>\n</svg>\n";
     m.svg = svg.str();
     return m;
+}
+
+namespace {
+
+bool holds_at(const Place& p, const Situation& s) {
+    return std::all_of(s.state.begin(), s.state.end(), [&](const Literal& l) {
+        return l.var >= p.state.size() || p.state[l.var] < 0 || p.state[l.var] == l.value;
+    });
+}
+
+}  // namespace
+
+std::vector<std::string> situation_keys(const MapDrawing& m, const std::vector<Situation>& situations) {
+    std::vector<std::string> out;
+    for (const Place& p : m.places)
+        if (std::any_of(situations.begin(), situations.end(), [&](const Situation& s) { return holds_at(p, s); }))
+            out.push_back(p.key);
+    return out;
 }
 
 }  // namespace gr1x::html

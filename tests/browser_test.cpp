@@ -72,6 +72,17 @@ nlohmann::json selftest_of(const std::string& dom) {
     return text.empty() ? nlohmann::json(nullptr) : nlohmann::json::parse(text, nullptr, false);
 }
 
+// The number of keys of each "How to fix it" suggestion, read from the report's markup.
+std::vector<size_t> fix_key_counts(const std::string& html) {
+    std::vector<size_t> out;
+    const std::string tag = "<li class=\"fix\" data-keys=\"";
+    for (size_t at = html.find(tag); at != std::string::npos; at = html.find(tag, at + 1)) {
+        const size_t start = at + tag.size();
+        out.push_back(nlohmann::json::parse(unescape(html.substr(start, html.find('"', start) - start))).size());
+    }
+    return out;
+}
+
 struct Expected {
     size_t steps = 0;
     std::string first_region;
@@ -143,6 +154,13 @@ void check_in_browser(const std::string& spec_path, const std::string& name) {
     if (x.first_region != x.second_region) {
         EXPECT_NE(st["before"], st["after"]);
     }
+    // "How to fix it": choosing a suggestion outlines on the map the places its data-keys name.
+    const std::string html = test::read_text(report.string());
+    const std::vector<size_t> keys = fix_key_counts(html);
+    ASSERT_FALSE(keys.empty());
+    EXPECT_EQ(st["fixes"].get<size_t>(), keys.size());
+    EXPECT_EQ(st["restricted_first"].get<size_t>(), keys.front());
+    EXPECT_EQ(st["restricted_last"].get<size_t>(), keys.back());
 }
 
 TEST(Browser, HallwayLivelockReportWorksInChromium) {

@@ -17,6 +17,8 @@
 #include <set>
 
 #include "explain/explanation.h"
+#include "explain/html_parts.h"
+#include "explain/repair.h"
 #include "graph/mds_layout.h"
 #include "graph/preventing_cycles.h"
 #include "graph/strategy_graph.h"
@@ -233,6 +235,43 @@ TEST(HtmlReport, DeadlockStepShowsTheRegionTheInputAndTheCollidingSentences) {
         }
     }
     EXPECT_NE(trap.find("deadlock"), std::string::npos);
+}
+
+// The keys of each "How to fix it" suggestion in the report, in list order.
+std::vector<std::vector<std::string>> fix_keys(const std::string& html) {
+    std::vector<std::vector<std::string>> out;
+    for (const auto& m : all_matches(part_of(html, "fixes"), std::regex("<li class=\"fix\" data-keys=\"([^\"]*)\"")))
+        out.push_back(nlohmann::json::parse(std::regex_replace(m[1].str(), std::regex("&quot;"), "\"")));
+    return out;
+}
+
+// The paper's Specification 2 deadlocks in r5 when the person appears: its first suggestion,
+// "If you were in r5 then always not person", restricts the environment in r5 alone (the
+// known answer), and every suggestion lists only pieces of the map.
+TEST(HtmlReport, HowToFixOutlinesWhereTheChosenSuggestionActs) {
+    GR1X_REQUIRE_SHARED();
+    const std::string path = test::shared_path("examples/paper/spec2_deadlock.spec");
+    const Explained x = explained(path);
+    RepairOptions o;
+    o.max = 3;
+    const auto fixes = how_to_fix(path, x.spec, x.e, o);
+    ASSERT_TRUE(fixes.has_value());
+    ASSERT_FALSE(fixes->repairs.empty());
+    ASSERT_EQ(fixes->repairs[0].edits.at(0).text, "If you were in r5 then always not person");
+    const std::string html = html_report(x.spec, x.e, {}, &*fixes);
+    const auto keys = fix_keys(html);
+    ASSERT_EQ(keys.size(), fixes->repairs.size());
+    EXPECT_EQ(keys[0], std::vector<std::string>{"r5"});
+    std::set<std::string> pieces;
+    for (const Piece& p : x.spec.workspace->pieces) pieces.insert(p.label);
+    for (size_t k = 0; k < keys.size(); ++k) {
+        for (const std::string& key : keys[k]) EXPECT_TRUE(pieces.count(key)) << key;
+        if (fixes->repairs[k].kind == RepairKind::DropGuarantee) {
+            EXPECT_EQ(keys[k].size(), pieces.size());
+        }
+        EXPECT_NE(part_of(html, "fixes").find(html::escape(fixes->repairs[k].summary)), std::string::npos);
+    }
+    EXPECT_EQ(part_of(html_report(x.spec, x.e), "fixes"), "");
 }
 
 TEST(HtmlReport, EscapesUserText) {

@@ -188,6 +188,39 @@ TEST(Repair, EveryCandidateIsReadBackOnADecomposedMap) {
     std::filesystem::remove_all(dir);
 }
 
+// explain's "How to fix it" is repair's list, computed in one place: its JSON repairs are
+// those of `gr1x repair --max 3`, its text names each summary, and --fixes 0 or a realizable
+// spec give none.
+TEST(Repair, ExplainShowsTheSameSuggestionsAsRepair) {
+    GR1X_REQUIRE_SHARED();
+    const std::string g = test::gr1x_binary() + " ";
+    for (const char* name : {"paper/fig4_livelock.spec", "paper/spec2_deadlock.spec",
+                             "ltlmop/unsynth/cases/01_sys_safety_unsat_single_step.spec"}) {
+        const std::string path = test::shared_path(std::string("examples/") + name);
+        const auto ex = test::run_command(g + "explain --quiet --json " + path, false);
+        const auto rp = test::run_command(g + "repair --quiet --json --max 3 " + path, false);
+        ASSERT_EQ(ex.exit_code, 20) << ex.output;
+        ASSERT_EQ(rp.exit_code, 20) << rp.output;
+        const auto fixes = nlohmann::json::parse(ex.output)["how_to_fix"];
+        const auto repairs = nlohmann::json::parse(rp.output);
+        ASSERT_TRUE(fixes.is_object()) << name;
+        EXPECT_FALSE(fixes["repairs"].empty()) << name;
+        EXPECT_EQ(fixes["repairs"], repairs["repairs"]) << name;
+        const auto text = test::run_command(g + "explain --quiet " + path, false).output;
+        const size_t how = text.find("How to fix it: ");
+        ASSERT_NE(how, std::string::npos) << text;
+        for (const auto& r : fixes["repairs"])
+            EXPECT_NE(text.find(r["summary"].get<std::string>(), how), std::string::npos) << r["summary"];
+        const auto none =
+            nlohmann::json::parse(test::run_command(g + "explain --quiet --json --fixes 0 " + path, false).output);
+        EXPECT_FALSE(none.contains("how_to_fix"));
+    }
+    const auto ok = test::run_command(
+        g + "explain --quiet --json " + test::source_path("examples/hallway/hallway_patrol.spec"), false);
+    EXPECT_EQ(ok.exit_code, 10);
+    EXPECT_FALSE(nlohmann::json::parse(ok.output).contains("how_to_fix"));
+}
+
 TEST(Repair, SlugsinIsRefusedWithAHint) {
     Gr1Spec spec;
     spec.format = InputFormat::Slugsin;
