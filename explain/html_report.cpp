@@ -354,6 +354,8 @@ std::string where_text(const Repair& r, size_t keys, size_t places) {
     const std::string n = std::to_string(keys) + " of the " + std::to_string(places) + " places on the map";
     if (r.kind == RepairKind::EnvGoal) return "where the trap holds it (" + n + "), outlined in green";
     if (r.kind == RepairKind::DropGuarantee) return "everywhere (" + n + ")";
+    if (r.kind == RepairKind::WeakenGuarantee)
+        return "the robot's rule no longer binds in " + n + ", outlined in green";
     return "it restricts the environment in " + n + ", outlined in green";
 }
 

@@ -4,10 +4,10 @@
 #include <set>
 
 #include "encoder/mus.h"
-#include "explain/core_check.h"
-#include "explain/query_dump.h"
 #include "encoder/unroll_paper.h"
 #include "encoder/unroll_reactive.h"
+#include "explain/core_check.h"
+#include "explain/query_dump.h"
 #include "graph/preventing_cycles.h"
 #include "graph/strategy_graph.h"
 #include "graph/workspace_graph.h"
@@ -53,7 +53,6 @@ std::vector<Trap> find_traps(const Counterstrategy& cs, std::optional<uint32_t> 
     }
     return {};
 }
-
 
 // The union of the MUS of every trap at depth d; false when some query was satisfiable.
 bool cores_at(const Gr1Spec& spec, const ExplainOptions& o, const Counterstrategy& cs, const std::vector<Trap>& traps,
@@ -110,7 +109,8 @@ bool explain_livelock(const Gr1Spec& spec, const ExplainOptions& options, Explan
                 return true;
             }
             e.notes.push_back("depth " + std::to_string(d) + ": the core found is realizable without the rest");
-            if (!e.verified && e.core.safety.empty()) e.core = CoreSet{{safety.begin(), safety.end()}, {*e.goal}, initial};
+            if (!e.verified && e.core.safety.empty())
+                e.core = CoreSet{{safety.begin(), safety.end()}, {*e.goal}, initial};
         }
         if (options.depth || d >= bound) return false;
         d = std::min(bound, d + std::max(1U, d / 2));

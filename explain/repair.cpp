@@ -14,6 +14,7 @@ std::string_view repair_kind_name(RepairKind k) {
         case RepairKind::EnvGoal: return "env-goal";
         case RepairKind::EnvSafety: return "env-safety";
         case RepairKind::EnvInit: return "env-init";
+        case RepairKind::WeakenGuarantee: return "weaken-guarantee";
         case RepairKind::DropGuarantee: return "drop-guarantee";
     }
     return "?";

@@ -17,12 +17,13 @@
 namespace gr1x {
 
 enum class RepairKind : uint8_t {
-    EnvGoal,        // an environment liveness added: the trap's input cannot be kept forever
-    EnvSafety,      // an environment safety added: the move that forces a deadlock is ruled out
-    EnvInit,        // an environment initial condition added: a losing start is ruled out
-    DropGuarantee,  // a sentence of the core (or a robot start) removed, for specs no assumption saves
+    EnvGoal,          // an environment liveness added: the trap's input cannot be kept forever
+    EnvSafety,        // an environment safety added: the move that forces a deadlock is ruled out
+    EnvInit,          // an environment initial condition added: a losing start is ruled out
+    WeakenGuarantee,  // a safety sentence of the core kept outside the situations the trap needs
+    DropGuarantee,    // a sentence of the core (or a robot start) removed, for specs no assumption saves
 };
-// "env-goal", "env-safety", "env-init", "drop-guarantee"
+// "env-goal", "env-safety", "env-init", "weaken-guarantee", "drop-guarantee"
 std::string_view repair_kind_name(RepairKind k);
 
 // `var` has `value` (in the current state, or in the next one for a situation's input).
@@ -40,12 +41,13 @@ struct Situation {
 };
 
 // One change of the file. An addition appends `text` to the part it belongs to; a removal
-// comments out the file line `line` (1-based).
+// comments out the file line `line` (1-based), and puts `replacement` after it when set.
 struct FileEdit {
     bool remove = false;
     uint32_t line = 0;  // removal: the file line
     Part part = Part::EnvTrans;
-    std::string text;  // addition: the sentence or formula in the input's syntax; removal: the line
+    std::string text;         // addition: the sentence or formula in the input's syntax; removal: the line
+    std::string replacement;  // removal: the line written instead (a weakened guarantee), or empty
 };
 
 struct Repair {
@@ -55,7 +57,8 @@ struct Repair {
     std::string cost;        // what it rules out or gives up, in words
     double restriction = 0;  // share of the (state, input) situations an added assumption rules out
     // Where it acts: the situations an added assumption rules out (EnvGoal: the input it may
-    // not hold forever), none for a removal (it acts everywhere).
+    // not hold forever) or where a weakened guarantee no longer binds; none for a removal (it
+    // acts everywhere).
     std::vector<Situation> situations;
     std::string edited_text;  // the whole file with the edits applied
 };

@@ -141,6 +141,45 @@ void init_candidates(const Gr1Spec& spec, const Explanation& e, std::vector<Repa
     if (starts.size() > 1 && starts.size() <= 8) add({starts.begin(), starts.end()});
 }
 
+// The situations of the trap in which core safety `k` must give way: the deadlocks it takes
+// part in (what the colliding safeties read), or the livelock trap's states (the robot's
+// place and the current values `k` reads).
+std::set<Situation> weakening_situations(const Gr1Spec& spec, const Explanation& e, uint32_t k) {
+    std::set<Situation> out;
+    for (const DeadlockCase& d : e.deadlocks)
+        if (std::find(d.safety.begin(), d.safety.end(), k) != d.safety.end()) out.insert(deadlock_situation(spec, d));
+    if (!e.deadlocks.empty()) return out;
+    std::set<uint32_t> now;
+    if (spec.workspace) now.insert(spec.workspace->location_var);
+    for (const VarRef r : spec.part(Part::SysTrans)[k].formula.support())
+        if (!r.next && nameable(spec.variables[r.var])) now.insert(r.var);
+    for (const CounterNode* n : trap(e)) {
+        Situation s;
+        for (const uint32_t v : now)
+            if (v < n->state.size()) s.state.push_back({v, n->state[v]});
+        if (!s.state.empty()) out.insert(std::move(s));
+    }
+    return out;
+}
+
+// Each user safety of the core kept outside the trap's situations: outside each alone, and
+// outside all of them.
+void weaken_candidates(const Gr1Spec& spec, const Explanation& e, std::vector<RepairCandidate>& out) {
+    for (const uint32_t k : e.core.safety) {
+        const Provenance& pv = spec.part(Part::SysTrans)[k].provenance;
+        if (pv.origin != Origin::User || pv.pos.line == 0) continue;
+        const std::set<Situation> ss = weakening_situations(spec, e, k);
+        const auto add = [&](std::vector<Situation> v) {
+            RepairCandidate c = assumption(spec, RepairKind::WeakenGuarantee, std::move(v));
+            c.part = Part::SysTrans;
+            c.index = k;
+            out.push_back(std::move(c));
+        };
+        for (const Situation& s : ss) add({s});
+        if (ss.size() > 1 && ss.size() <= 8) add({ss.begin(), ss.end()});
+    }
+}
+
 // The removal of each sentence of the core, then of each robot start, once per sentence.
 void drop_candidates(const Gr1Spec& spec, const Explanation& e, std::vector<RepairCandidate>& out) {
     std::set<std::tuple<std::string, uint32_t>> lines;
@@ -167,13 +206,16 @@ std::vector<RepairCandidate> repair_candidates(const Gr1Spec& spec, const Explan
     goal_candidates(spec, e, out);
     safety_candidates(spec, e, out);
     init_candidates(spec, e, out);
+    weaken_candidates(spec, e, out);
     drop_candidates(spec, e, out);
     std::stable_sort(out.begin(), out.end(), [](const RepairCandidate& a, const RepairCandidate& b) {
         return std::tuple(a.kind, a.situations.size(), a.restriction) <
                std::tuple(b.kind, b.situations.size(), b.restriction);
     });
     std::set<std::pair<RepairKind, std::vector<Situation>>> distinct;
+    std::set<std::tuple<uint32_t, std::vector<Situation>>> weakened;
     std::erase_if(out, [&](const RepairCandidate& c) {
+        if (c.kind == RepairKind::WeakenGuarantee) return !weakened.insert({c.index, c.situations}).second;
         return c.kind != RepairKind::DropGuarantee && !distinct.insert({c.kind, c.situations}).second;
     });
     return out;

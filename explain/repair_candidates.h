@@ -17,14 +17,16 @@ struct RepairCandidate {
     // EnvSafety: each situation is ruled out (the environment never gives `input` after
     // `state`). EnvGoal: one situation whose `input` the environment may not hold forever.
     // EnvInit: each situation's `input` (current values) is ruled out as a start.
+    // WeakenGuarantee: the guarantee no longer binds right after `state` when `input` comes.
     std::vector<Situation> situations;
-    Part part = Part::SysTrans;  // DropGuarantee: the conjunct whose sentence is removed
+    Part part = Part::SysTrans;  // Weaken/DropGuarantee: the conjunct whose sentence is changed
     uint32_t index = 0;
     double restriction = 0;  // share of the situations an added assumption rules out
 };
 
 // Ordered weakest first: environment goals, then safeties ruling out the fewest situations,
-// then initial conditions, then the removal of core sentences and robot starts (each once).
+// then initial conditions, then core safeties weakened (relaxed in the fewest situations
+// first), then the removal of core sentences and robot starts (each once).
 std::vector<RepairCandidate> repair_candidates(const Gr1Spec& spec, const Explanation& e);
 
 }  // namespace gr1x

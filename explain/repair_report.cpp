@@ -9,16 +9,22 @@ namespace {
 std::string plural(size_t n, const std::string& noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
 
 nlohmann::json edit_json(const FileEdit& ed) {
-    return {{"action", ed.remove ? "remove" : "add"},
-            {"part", part_name(ed.part)},
-            {"line", ed.remove ? nlohmann::json(ed.line) : nlohmann::json(nullptr)},
-            {"text", ed.text}};
+    nlohmann::json j{{"action", !ed.remove               ? "add"
+                                : ed.replacement.empty() ? "remove"
+                                                         : "replace"},
+                     {"part", part_name(ed.part)},
+                     {"line", ed.remove ? nlohmann::json(ed.line) : nlohmann::json(nullptr)},
+                     {"text", ed.text}};
+    if (!ed.replacement.empty()) j["with"] = ed.replacement;
+    return j;
 }
 
 void print_repair(std::ostream& out, size_t number, const Repair& r) {
     out << "\n" << number << ". [" << repair_kind_name(r.kind) << "] " << r.summary << "\n";
     for (const FileEdit& ed : r.edits) {
-        if (ed.remove)
+        if (ed.remove && !ed.replacement.empty())
+            out << "   replace line " << ed.line << ": " << ed.text << "\n   with: " << ed.replacement << "\n";
+        else if (ed.remove)
             out << "   remove line " << ed.line << ": " << ed.text << "\n";
         else
             out << "   add (" << part_name(ed.part) << "): " << ed.text << "\n";

@@ -13,8 +13,9 @@ namespace gr1x {
 // solver checked.
 std::string repair_list_text(const RepairSearch& s);
 
-// {"repairs": [{kind, summary, cost, restriction, edits: [{action, part, line, text}]}],
-//  "candidates_checked", "rejected", "bounded"}.
+// {"repairs": [{kind, summary, cost, restriction, edits: [{action, part, line, text, with}]}],
+//  "candidates_checked", "rejected", "bounded"}; action is "add", "remove" or "replace" (the
+// line's new text in "with").
 nlohmann::json repair_json(const RepairSearch& s);
 
 }  // namespace gr1x

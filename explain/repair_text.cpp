@@ -1,5 +1,6 @@
 #include "explain/repair_text.h"
 
+#include <cctype>
 #include <cstdio>
 
 #include "spec/ltlmop/section_file.h"
@@ -124,6 +125,96 @@ size_t insertion_point(const Gr1Spec& spec, std::string_view text, const std::ve
     return lines.size();
 }
 
+// A next input in LTLMoP's present tense: "you are sensing person", "you are not sensing person".
+std::string present_words(const Gr1Spec& spec, const Literal& l) {
+    const Variable& v = spec.variables[l.var];
+    return (l.value ? "you are sensing " : "you are not sensing ") + v.name;
+}
+
+// "not (you were in deck and you are sensing person)"; one value alone is said negated
+// ("you were not in deck"). Empty when a place cannot be named (free space).
+std::string negated_situation(const Gr1Spec& spec, const Situation& s) {
+    std::vector<std::string> ws;
+    for (const Literal& l : s.state) {
+        if (spec.variables[l.var].role == VarRole::Location && rooms_of(spec, l).empty()) return "";
+        ws.push_back(past_words(spec, l));
+    }
+    for (const Literal& l : s.input) ws.push_back(present_words(spec, l));
+    if (ws.size() == 1 && s.input.empty()) {
+        const Literal& l = s.state[0];
+        if (spec.variables[l.var].type == VarType::Boolean) return past_words(spec, Literal{l.var, 1 - l.value});
+        if (spec.variables[l.var].role == VarRole::Location && rooms_of(spec, l).size() == 1)
+            return "you were not in " + rooms_of(spec, l)[0];
+    }
+    return "not (" + join(ws, " and ") + ")";
+}
+
+std::string lower(std::string_view t) {
+    std::string out(t);
+    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+}
+
+// Sentence `line` kept only where `condition` holds: "If C then R" becomes "If C and
+// <condition> then R", a plain requirement "If <condition> then r". Forms with unless or
+// if and only if are left alone (nothing returned).
+std::string conditioned_sentence(std::string_view line, const std::string& condition) {
+    const size_t b = line.find_first_not_of(" \t"), e = line.find_last_not_of(" \t\r");
+    if (b == std::string_view::npos || condition.empty()) return "";
+    const std::string text(line.substr(b, e - b + 1)), low = " " + lower(text) + " ";
+    if (low.find(" unless ") != std::string::npos || low.find(" if and only if ") != std::string::npos) return "";
+    const size_t then = low.rfind(" then ");
+    if (low.rfind(" if ", 0) == 0 && then != std::string::npos) {
+        std::string c = text.substr(3, then - 4);
+        if (lower(c).find(" or ") != std::string::npos) c = "(" + c + ")";
+        return "If " + c + " and " + condition + " then " + text.substr(then + 5);
+    }
+    if (low.find(" if ") != std::string::npos) return "";
+    return "If " + condition + " then " + lower(text.substr(0, 1)) + text.substr(1);
+}
+
+// The structuredslugs line `line` kept only outside the situations: "s1 | s2 | (line)".
+std::string relaxed_line(const Gr1Spec& spec, std::string_view line, const std::vector<Situation>& ss) {
+    std::string_view body = line.substr(0, line.find('#'));
+    const size_t b = body.find_first_not_of(" \t"), e = body.find_last_not_of(" \t\r");
+    if (b == std::string_view::npos) return "";
+    std::vector<Formula> where;
+    for (const Situation& s : ss) {
+        std::vector<Formula> fs;
+        for (const Literal& l : s.state) fs.push_back(literal(spec, l, false));
+        for (const Literal& l : s.input) fs.push_back(literal(spec, l, true));
+        where.push_back(Formula::conj(std::move(fs)));
+    }
+    return to_string(Formula::disj(std::move(where)), spec.variables) + " | (" +
+           std::string(body.substr(b, e - b + 1)) + ")";
+}
+
+// The weakened line of guarantee sentence `line`, in the input's syntax; empty when it
+// cannot be written.
+std::string weakened_line(const Gr1Spec& spec, std::string_view line, const std::vector<Situation>& ss) {
+    if (!is_ltlmop(spec)) return relaxed_line(spec, line, ss);
+    std::vector<std::string> conditions;
+    for (const Situation& s : ss) {
+        conditions.push_back(negated_situation(spec, s));
+        if (conditions.back().empty()) return "";
+    }
+    return conditioned_sentence(line, join(conditions, " and "));
+}
+
+// "right after a state with the robot in deck, when the environment gives person on; or ..."
+std::string situations_words(const Gr1Spec& spec, const std::vector<Situation>& ss) {
+    std::vector<std::string> out;
+    for (const Situation& s : ss) {
+        std::vector<std::string> w;
+        if (!s.state.empty())
+            w.push_back("right after a state with " + join(words(spec, s.state, Words::Summary), " and "));
+        if (!s.input.empty())
+            w.push_back("when the environment gives " + join(words(spec, s.input, Words::Summary), " and "));
+        out.push_back(join(w, ", "));
+    }
+    return join(out, "; or ");
+}
+
 std::string percent(double share) {
     char buf[32];
     std::snprintf(buf, sizeof buf, share >= 0.01 ? "%.0f%%" : "%.2g%%", 100 * share);
@@ -133,19 +224,24 @@ std::string percent(double share) {
 }  // namespace
 
 std::vector<FileEdit> repair_edits(const Gr1Spec& spec, std::string_view text, const RepairCandidate& c) {
-    if (c.kind == RepairKind::DropGuarantee) {
+    if (c.kind == RepairKind::DropGuarantee || c.kind == RepairKind::WeakenGuarantee) {
         const Provenance& p = spec.part(c.part)[c.index].provenance;
         const uint32_t line = file_line(spec, text, p);
         const std::vector<std::string_view> lines = split_lines(text);
         if (line == 0 || line > lines.size()) return {};
-        return {FileEdit{true, line, c.part, std::string(lines[line - 1])}};
+        FileEdit ed{true, line, c.part, std::string(lines[line - 1]), {}};
+        if (c.kind == RepairKind::WeakenGuarantee) {
+            ed.replacement = weakened_line(spec, lines[line - 1], c.situations);
+            if (ed.replacement.empty()) return {};
+        }
+        return {std::move(ed)};
     }
     const Part part = c.kind == RepairKind::EnvGoal   ? Part::EnvGoals
                       : c.kind == RepairKind::EnvInit ? Part::EnvInit
                                                       : Part::EnvTrans;
     std::vector<FileEdit> out;
     for (const Situation& s : c.situations) {
-        FileEdit ed{false, 0, part, is_ltlmop(spec) ? sentence(spec, c.kind, s) : formula_line(spec, c.kind, s)};
+        FileEdit ed{false, 0, part, is_ltlmop(spec) ? sentence(spec, c.kind, s) : formula_line(spec, c.kind, s), {}};
         out.push_back(std::move(ed));
     }
     return out;
@@ -155,6 +251,11 @@ std::string repair_summary(const Gr1Spec& spec, const RepairCandidate& c) {
     if (c.kind == RepairKind::DropGuarantee) {
         const Provenance& p = spec.part(c.part)[c.index].provenance;
         return "remove '" + p.sentence + "' (line " + std::to_string(p.pos.line) + ")";
+    }
+    if (c.kind == RepairKind::WeakenGuarantee) {
+        const Provenance& p = spec.part(c.part)[c.index].provenance;
+        return "keep '" + p.sentence + "' (line " + std::to_string(p.pos.line) + ") except " +
+               situations_words(spec, c.situations);
     }
     std::vector<std::string> parts;
     for (const Situation& s : c.situations) {
@@ -181,6 +282,10 @@ std::string repair_cost(const Gr1Spec& spec, const RepairCandidate& c) {
                : c.part == Part::SysInit ? "the robot may also start where " + what + " does not hold"
                                          : "the robot no longer has to keep " + what + ", anywhere";
     }
+    if (c.kind == RepairKind::WeakenGuarantee)
+        return "the robot no longer has to keep '" + spec.part(c.part)[c.index].provenance.sentence + "' " +
+               situations_words(spec, c.situations) + " (" + percent(c.restriction) +
+               " of the situations: a state and the next input); everywhere else it still must";
     std::vector<std::string> runs;
     for (const Situation& s : c.situations) {
         const std::string in = join(words(spec, s.input, Words::Summary), " and ");
@@ -217,9 +322,12 @@ std::string apply_edits(std::string_view text, const Gr1Spec& spec, const std::v
         if (!header.empty()) add.insert(add.begin(), {"", header});
         inserts.emplace_back(at, std::move(add));
     }
-    for (const FileEdit& ed : edits)
-        if (ed.remove && ed.line >= 1 && ed.line <= lines.size())
-            lines[ed.line - 1] = "# gr1x repair removed this line (" + why + "): " + lines[ed.line - 1];
+    for (const FileEdit& ed : edits) {
+        if (!ed.remove || ed.line < 1 || ed.line > lines.size()) continue;
+        lines[ed.line - 1] = "# gr1x repair " + std::string(ed.replacement.empty() ? "removed" : "replaced") +
+                             " this line (" + why + "): " + lines[ed.line - 1];
+        if (!ed.replacement.empty()) inserts.push_back({ed.line, {ed.replacement}});
+    }
     std::stable_sort(inserts.begin(), inserts.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     for (auto& [at, add] : inserts) lines.insert(lines.begin() + static_cast<long>(at), add.begin(), add.end());
     std::string out;

@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "explain/explanation.h"
@@ -37,6 +39,72 @@ RepairSearch repairs_of(const std::string& path, const std::string& text, const 
     return suggest_repairs(path, text, spec, e, o);
 }
 
+// The conjuncts read from sentence `sentence` (user conjuncts of SysTrans, in order).
+std::vector<Formula> conjuncts_of(const Gr1Spec& spec, const std::string& sentence) {
+    std::vector<Formula> out;
+    for (const Conjunct& c : spec.part(Part::SysTrans))
+        if (c.provenance.origin == Origin::User && c.provenance.sentence == sentence) out.push_back(c.formula);
+    return out;
+}
+
+std::string trimmed(const std::string& s) {
+    const size_t b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t\r");
+    return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+// Does `l` hold where current values are read from `now` and next ones from `next`?
+bool holds(const std::vector<Literal>& ls, const std::map<std::pair<uint32_t, bool>, int32_t>& v, bool next) {
+    return std::all_of(ls.begin(), ls.end(), [&](const Literal& l) {
+        const auto it = v.find({l.var, next});
+        return it != v.end() && it->second == l.value;
+    });
+}
+
+// Every valuation of the variables `f` and `g` and the situations read agrees on
+// g == (f or one of the situations holds): the weakened guarantee, read back by gr1x's own
+// reader, is the old one kept outside the situations and nothing else.
+void expect_weakened(const Gr1Spec& spec, const Formula& f, const Formula& g, const std::vector<Situation>& ss) {
+    std::vector<VarRef> refs = f.support();
+    for (const VarRef r : g.support()) refs.push_back(r);
+    for (const Situation& s : ss) {
+        for (const Literal& l : s.state) refs.push_back({l.var, false});
+        for (const Literal& l : s.input) refs.push_back({l.var, true});
+    }
+    std::map<std::pair<uint32_t, bool>, int32_t> v;
+    for (const VarRef r : refs) v[{r.var, r.next}] = spec.variables[r.var].lo;
+    for (uint64_t n = 0; n < 200000; ++n) {
+        const auto value = [&](VarRef r) { return v.at({r.var, r.next}); };
+        const bool relaxed = std::any_of(ss.begin(), ss.end(), [&](const Situation& s) {
+            return holds(s.state, v, false) && holds(s.input, v, true);
+        });
+        ASSERT_EQ(evaluate(g, value), relaxed || evaluate(f, value)) << to_string(g, spec.variables);
+        auto it = v.begin();  // the next valuation, odometer-wise
+        for (; it != v.end(); ++it) {
+            if (++it->second <= spec.variables[it->first.first].hi) break;
+            it->second = spec.variables[it->first.first].lo;
+        }
+        if (it == v.end()) return;
+    }
+}
+
+// Each weakened guarantee among `s`'s repairs, compared with the original by expect_weakened.
+uint32_t check_weakenings(const std::string& path, const Gr1Spec& spec, const RepairSearch& s) {
+    uint32_t n = 0;
+    for (const Repair& r : s.repairs) {
+        if (r.kind != RepairKind::WeakenGuarantee) continue;
+        ++n;
+        const Gr1Spec fixed = parse_spec(r.edited_text, path);
+        const FileEdit& ed = r.edits.at(0);
+        const std::vector<Formula> before = conjuncts_of(spec, trimmed(ed.text));
+        const std::vector<Formula> after = conjuncts_of(fixed, trimmed(ed.replacement));
+        EXPECT_FALSE(before.empty()) << ed.text;
+        EXPECT_EQ(before.size(), after.size()) << ed.replacement;
+        for (size_t k = 0; k < before.size() && k < after.size(); ++k)
+            expect_weakened(spec, before[k], after[k], r.situations);
+    }
+    return n;
+}
+
 struct ExampleRow {
     const char* file;
     bool unsatisfiable;  // EXPECTED.md: the robot fails whatever the environment does
@@ -64,12 +132,13 @@ TEST_P(RepairExamples, EverySuggestionRepairs) {
         ASSERT_TRUE(res.diagnosis.has_value());
         EXPECT_FALSE(res.diagnosis->vacuous) << r.summary;
         EXPECT_FALSE(solve(vacuity_game(fixed)).realizable) << r.summary;
-        guarantee_side = guarantee_side || r.kind == RepairKind::DropGuarantee;
+        guarantee_side = guarantee_side || r.kind == RepairKind::DropGuarantee || r.kind == RepairKind::WeakenGuarantee;
         for (const FileEdit& ed : r.edits) EXPECT_NE(r.edited_text.find(ed.text), std::string::npos) << ed.text;
     }
     if (GetParam().unsatisfiable) {
         EXPECT_TRUE(guarantee_side);
     }
+    check_weakenings(path, spec, s);
     EXPECT_EQ(s.candidates, s.repairs.size() + s.rejected);
 }
 
@@ -101,10 +170,32 @@ TEST(Repair, DeadlockAssumptionIsLocalToTheTrap) {
     for (const Repair& r : s.repairs) EXPECT_LE(top.restriction, r.kind == RepairKind::EnvSafety ? r.restriction : 1);
 }
 
+// The paper's Figure 4 (EXPECTED.md: core lines 8, 10, 11): "if you are sensing person then
+// do not kitchen" is relaxed where the trap needs it, the rule kept everywhere else, written
+// as a sentence gr1x reads back to exactly that; weakenings come before any removal.
+TEST(Repair, Figure4GuaranteeIsWeakenedBeforeItIsDropped) {
+    GR1X_REQUIRE_SHARED();
+    const std::string path = test::shared_path("examples/paper/fig4_livelock.spec");
+    const Gr1Spec spec = load_spec(path);
+    const RepairSearch s = repairs_of(path, test::read_text(path), spec);
+    bool kitchen = false, dropped = false;
+    for (const Repair& r : s.repairs) {
+        EXPECT_FALSE(dropped && r.kind == RepairKind::WeakenGuarantee) << "a weakening after a removal";
+        dropped = dropped || r.kind == RepairKind::DropGuarantee;
+        if (r.kind != RepairKind::WeakenGuarantee) continue;
+        const FileEdit& ed = r.edits.at(0);
+        EXPECT_TRUE(ed.remove);
+        kitchen = kitchen || (trimmed(ed.text) == "if you are sensing person then do not kitchen" &&
+                              ed.replacement.starts_with("If you are sensing person and "));
+    }
+    EXPECT_TRUE(kitchen);
+    EXPECT_GT(check_weakenings(path, spec, s), 0u);
+}
+
 // Random small specs through structuredslugs: every suggestion is realizable for the
 // reference solver, which shares no code with the solver that chose it, and not vacuous.
 TEST(Repair, RandomSpecsAgreeWithTheReferenceSolver) {
-    uint32_t unrealizable = 0, repaired = 0, suggestions = 0;
+    uint32_t unrealizable = 0, repaired = 0, suggestions = 0, weakened = 0;
     for (uint64_t seed = 1; seed <= 400; ++seed) {
         const std::string path = "random" + std::to_string(seed) + ".structuredslugs";
         const std::string text = slugs::write_structuredslugs(test::random_spec(seed));
@@ -113,6 +204,7 @@ TEST(Repair, RandomSpecsAgreeWithTheReferenceSolver) {
         ++unrealizable;
         const RepairSearch s = repairs_of(path, text, spec, 8);
         repaired += s.repairs.empty() ? 0 : 1;
+        weakened += check_weakenings(path, spec, s);
         for (const Repair& r : s.repairs) {
             ++suggestions;
             const Gr1Spec fixed = parse_spec(r.edited_text, path);
@@ -122,7 +214,8 @@ TEST(Repair, RandomSpecsAgreeWithTheReferenceSolver) {
         }
     }
     std::cout << unrealizable << " unrealizable random specs, " << repaired << " repaired, " << suggestions
-              << " suggestions checked\n";
+              << " suggestions checked (" << weakened << " weakened guarantees)\n";
+    EXPECT_GT(weakened, 0u);
     EXPECT_GT(unrealizable, 20u);
     EXPECT_GT(repaired, unrealizable / 2);
 }
