@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <regex>
 
 #include "cli/common.h"
 #include "explain/explanation.h"
@@ -25,6 +26,17 @@ struct RepairCli {
 void print_search(std::ostream& out, const RepairSearch& s) {
     out << "Unrealizable. " << repair_list_text(s);
     if (!s.repairs.empty()) out << "\nApply one with: gr1x repair FILE --apply K -o OUT\n";
+}
+
+// A Spectra file that imports others (by paths relative to its folder) is written only to
+// that folder: elsewhere the edited file would not find them.
+void check_apply_target(const Gr1Spec& spec, const std::string& in, const std::string& out, const std::string& text) {
+    if (spec.format != InputFormat::Spectra || !std::regex_search(text, std::regex(R"((^|\n)\s*import\s)"))) return;
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::equivalent(fs::absolute(in).parent_path(), fs::absolute(out).parent_path(), ec)) return;
+    throw SourceError(SourcePos{in, 0, 0}, "--apply: this Spectra file imports other files by relative path",
+                      "write -o OUT in the same folder as the input (" + fs::absolute(in).parent_path().string() + ")");
 }
 
 }  // namespace
@@ -66,6 +78,7 @@ Command add_repair(CLI::App& app) {
                                           " verified repair" + (s.repairs.size() == 1 ? "" : "s"));
                 if (o->apply > 0) {
                     const std::string& text = s.repairs[o->apply - 1].edited_text;
+                    check_apply_target(spec, o->common.file, o->output, text);
                     write_file(o->output, spec.format == InputFormat::Ltlmop
                                               ? ltlmop::moved_spec_text(text, o->common.file, o->output)
                                               : text);

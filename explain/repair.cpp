@@ -20,13 +20,12 @@ std::string_view repair_kind_name(RepairKind k) {
     return "?";
 }
 
-bool repairable(const Gr1Spec& spec) {
-    return spec.format == InputFormat::Ltlmop || spec.format == InputFormat::StructuredSlugs;
-}
+bool repairable(const Gr1Spec& spec) { return spec.format != InputFormat::Slugsin; }
 
 void check_repairable(const Gr1Spec& spec) {
     if (!repairable(spec))
-        throw SourceError(SourcePos{spec.source, 0, 0}, "repairs are written in LTLMoP or structuredslugs files",
+        throw SourceError(SourcePos{spec.source, 0, 0},
+                          "repairs are written in LTLMoP, structuredslugs or Spectra files",
                           "a slugsin file can be exported first: gr1x export --to structuredslugs");
 }
 

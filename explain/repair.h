@@ -41,13 +41,15 @@ struct Situation {
 };
 
 // One change of the file. An addition appends `text` to the part it belongs to; a removal
-// comments out the file line `line` (1-based), and puts `replacement` after it when set.
+// comments out the file lines `line` .. `last_line` (1-based), and puts `replacement` after
+// them when set.
 struct FileEdit {
     bool remove = false;
     uint32_t line = 0;  // removal: the file line
     Part part = Part::EnvTrans;
     std::string text;         // addition: the sentence or formula in the input's syntax; removal: the line
     std::string replacement;  // removal: the line written instead (a weakened guarantee), or empty
+    uint32_t last_line = 0;   // removal: the statement's last line (0: `line` alone)
 };
 
 struct Repair {

@@ -16,16 +16,23 @@ nlohmann::json edit_json(const FileEdit& ed) {
                      {"line", ed.remove ? nlohmann::json(ed.line) : nlohmann::json(nullptr)},
                      {"text", ed.text}};
     if (!ed.replacement.empty()) j["with"] = ed.replacement;
+    if (ed.last_line > ed.line) j["last_line"] = ed.last_line;
     return j;
+}
+
+// "line 8", "lines 8-9".
+std::string lines_of(const FileEdit& ed) {
+    if (ed.last_line <= ed.line) return "line " + std::to_string(ed.line);
+    return "lines " + std::to_string(ed.line) + "-" + std::to_string(ed.last_line);
 }
 
 void print_repair(std::ostream& out, size_t number, const Repair& r) {
     out << "\n" << number << ". [" << repair_kind_name(r.kind) << "] " << r.summary << "\n";
     for (const FileEdit& ed : r.edits) {
         if (ed.remove && !ed.replacement.empty())
-            out << "   replace line " << ed.line << ": " << ed.text << "\n   with: " << ed.replacement << "\n";
+            out << "   replace " << lines_of(ed) << ": " << ed.text << "\n   with: " << ed.replacement << "\n";
         else if (ed.remove)
-            out << "   remove line " << ed.line << ": " << ed.text << "\n";
+            out << "   remove " << lines_of(ed) << ": " << ed.text << "\n";
         else
             out << "   add (" << part_name(ed.part) << "): " << ed.text << "\n";
     }

@@ -1,8 +1,10 @@
 #include "explain/repair_text.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 
+#include "explain/repair_spectra.h"
 #include "spec/ltlmop/section_file.h"
 #include "spec/text_file.h"
 
@@ -11,6 +13,7 @@ namespace gr1x {
 namespace {
 
 bool is_ltlmop(const Gr1Spec& spec) { return spec.format == InputFormat::Ltlmop; }
+bool is_spectra(const Gr1Spec& spec) { return spec.format == InputFormat::Spectra; }
 
 // The rooms a location lies in (none for free space); its label without a workspace.
 std::vector<std::string> rooms_of(const Gr1Spec& spec, const Literal& l) {
@@ -108,6 +111,7 @@ uint32_t file_line(const Gr1Spec& spec, std::string_view text, const Provenance&
 // section's header first when `header` is set).
 size_t insertion_point(const Gr1Spec& spec, std::string_view text, const std::vector<std::string>& lines, Part part,
                        std::string& header) {
+    if (is_spectra(spec)) return lines.size();
     if (is_ltlmop(spec)) {
         const ltlmop::SectionFile f = ltlmop::parse_section_file(text, spec.source);
         const ltlmop::Header* h = f.find_header("Spec");
@@ -224,12 +228,18 @@ std::string percent(double share) {
 }  // namespace
 
 std::vector<FileEdit> repair_edits(const Gr1Spec& spec, std::string_view text, const RepairCandidate& c) {
-    if (c.kind == RepairKind::DropGuarantee || c.kind == RepairKind::WeakenGuarantee) {
+    const bool guarantee = c.kind == RepairKind::DropGuarantee || c.kind == RepairKind::WeakenGuarantee;
+    if (guarantee && is_spectra(spec)) {
+        std::optional<FileEdit> ed = spectra_statement_edit(spec, text, c);
+        if (!ed) return {};
+        return {std::move(*ed)};
+    }
+    if (guarantee) {
         const Provenance& p = spec.part(c.part)[c.index].provenance;
         const uint32_t line = file_line(spec, text, p);
         const std::vector<std::string_view> lines = split_lines(text);
         if (line == 0 || line > lines.size()) return {};
-        FileEdit ed{true, line, c.part, std::string(lines[line - 1]), {}};
+        FileEdit ed{true, line, c.part, std::string(lines[line - 1]), {}, 0};
         if (c.kind == RepairKind::WeakenGuarantee) {
             ed.replacement = weakened_line(spec, lines[line - 1], c.situations);
             if (ed.replacement.empty()) return {};
@@ -241,8 +251,11 @@ std::vector<FileEdit> repair_edits(const Gr1Spec& spec, std::string_view text, c
                                                       : Part::EnvTrans;
     std::vector<FileEdit> out;
     for (const Situation& s : c.situations) {
-        FileEdit ed{false, 0, part, is_ltlmop(spec) ? sentence(spec, c.kind, s) : formula_line(spec, c.kind, s), {}};
-        out.push_back(std::move(ed));
+        std::string line = is_ltlmop(spec)    ? sentence(spec, c.kind, s)
+                           : is_spectra(spec) ? spectra_assumption(spec, c.kind, s)
+                                              : formula_line(spec, c.kind, s);
+        if (line.empty()) return {};
+        out.push_back(FileEdit{false, 0, part, std::move(line), {}, 0});
     }
     return out;
 }
@@ -312,10 +325,11 @@ std::string apply_edits(std::string_view text, const Gr1Spec& spec, const std::v
     std::vector<std::string> lines;
     for (const std::string_view l : split_lines(text)) lines.emplace_back(l);
     std::vector<std::pair<size_t, std::vector<std::string>>> inserts;  // after line, the lines
+    const std::string comment = is_spectra(spec) ? "// " : "# ";
     for (const Part part : {Part::EnvInit, Part::EnvTrans, Part::EnvGoals}) {
         std::vector<std::string> add;
         for (const FileEdit& ed : edits)
-            if (!ed.remove && ed.part == part) add.insert(add.end(), {"# gr1x repair: " + why, ed.text});
+            if (!ed.remove && ed.part == part) add.insert(add.end(), {comment + "gr1x repair: " + why, ed.text});
         if (add.empty()) continue;
         std::string header;
         const size_t at = insertion_point(spec, text, lines, part, header);
@@ -323,10 +337,12 @@ std::string apply_edits(std::string_view text, const Gr1Spec& spec, const std::v
         inserts.emplace_back(at, std::move(add));
     }
     for (const FileEdit& ed : edits) {
-        if (!ed.remove || ed.line < 1 || ed.line > lines.size()) continue;
-        lines[ed.line - 1] = "# gr1x repair " + std::string(ed.replacement.empty() ? "removed" : "replaced") +
-                             " this line (" + why + "): " + lines[ed.line - 1];
-        if (!ed.replacement.empty()) inserts.push_back({ed.line, {ed.replacement}});
+        const size_t last = std::max(ed.line, ed.last_line);
+        if (!ed.remove || ed.line < 1 || last > lines.size()) continue;
+        for (size_t l = ed.line; l <= last; ++l)
+            lines[l - 1] = comment + "gr1x repair " + (ed.replacement.empty() ? "removed" : "replaced") +
+                           " this line (" + why + "): " + lines[l - 1];
+        if (!ed.replacement.empty()) inserts.push_back({last, {ed.replacement}});
     }
     std::stable_sort(inserts.begin(), inserts.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     for (auto& [at, add] : inserts) lines.insert(lines.begin() + static_cast<long>(at), add.begin(), add.end());

@@ -8,7 +8,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -39,17 +41,27 @@ RepairSearch repairs_of(const std::string& path, const std::string& text, const 
     return suggest_repairs(path, text, spec, e, o);
 }
 
+std::string trimmed(const std::string& s) {
+    const size_t b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t\r");
+    return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+// `s` with each run of white space one space, and none at the ends.
+std::string collapsed(const std::string& s) {
+    std::string out;
+    for (const char c : trimmed(s))
+        if (!std::isspace(static_cast<unsigned char>(c)) || (!out.empty() && out.back() != ' '))
+            out += std::isspace(static_cast<unsigned char>(c)) ? ' ' : c;
+    return out;
+}
+
 // The conjuncts read from sentence `sentence` (user conjuncts of SysTrans, in order).
 std::vector<Formula> conjuncts_of(const Gr1Spec& spec, const std::string& sentence) {
     std::vector<Formula> out;
     for (const Conjunct& c : spec.part(Part::SysTrans))
-        if (c.provenance.origin == Origin::User && c.provenance.sentence == sentence) out.push_back(c.formula);
+        if (c.provenance.origin == Origin::User && collapsed(c.provenance.sentence) == collapsed(sentence))
+            out.push_back(c.formula);
     return out;
-}
-
-std::string trimmed(const std::string& s) {
-    const size_t b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t\r");
-    return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
 // Does `l` hold where current values are read from `now` and next ones from `next`?
@@ -312,6 +324,72 @@ TEST(Repair, ExplainShowsTheSameSuggestionsAsRepair) {
         g + "explain --quiet --json " + test::source_path("examples/hallway/hallway_patrol.spec"), false);
     EXPECT_EQ(ok.exit_code, 10);
     EXPECT_FALSE(nlohmann::json::parse(ok.output).contains("how_to_fix"));
+}
+
+// Spectra input: the project's unrealizable examples get suggestions in Spectra syntax, each
+// read back by the Spectra reader and realizable for the reference solver, not vacuously, and
+// weakened guarantees mean what they say. unrealizable.spectra's own comment gives the known
+// answer: the robot cannot grant twice in a row, so an environment that does not request
+// right after a grant saves it.
+TEST(Repair, SpectraSuggestionsAreSpectraAndRepair) {
+    uint32_t weakened = 0;
+    for (const char* name : {"unrealizable.spectra", "state_invariant.spectra"}) {
+        const std::string path = test::source_path(std::string("tests/data/spectra/") + name);
+        const std::string text = test::read_text(path);
+        const Gr1Spec spec = load_spec(path);
+        const RepairSearch s = repairs_of(path, text, spec);
+        ASSERT_FALSE(s.repairs.empty()) << name;
+        for (const Repair& r : s.repairs) {
+            const Gr1Spec fixed = parse_spec(r.edited_text, path);
+            EXPECT_TRUE(test::reference_solve(fixed).realizable(fixed.init)) << r.summary;
+            EXPECT_FALSE(test::reference_solve(vacuity_game(fixed)).realizable(fixed.init)) << r.summary;
+            for (const FileEdit& ed : r.edits) {
+                const std::string& added = ed.remove ? ed.replacement : ed.text;
+                if (!added.empty()) {
+                    EXPECT_TRUE(added.starts_with("asm ") || added.starts_with("gar ")) << added;
+                }
+            }
+            EXPECT_EQ(r.edited_text.find("# gr1x"), std::string::npos);
+        }
+        weakened += check_weakenings(path, spec, s);
+    }
+    EXPECT_GT(weakened, 0u);
+    const std::string path = test::source_path("tests/data/spectra/unrealizable.spectra");
+    const RepairSearch s = repairs_of(path, test::read_text(path), load_spec(path));
+    const Gr1Spec top = parse_spec(s.repairs.at(0).edited_text, path);
+    ASSERT_EQ(top.part(Part::EnvTrans).size(), 1u);
+    const Formula& f = top.part(Part::EnvTrans)[0].formula;
+    const uint32_t grant = *top.find_variable("grant"), request = *top.find_variable("request");
+    for (const int g : {0, 1})
+        for (const int r : {0, 1})
+            EXPECT_EQ(evaluate(f,
+                               [&](VarRef v) {
+                                   return v.var == grant && !v.next ? g : v.var == request && v.next ? r : 0;
+                               }),
+                      !(g && r));
+}
+
+// --apply on Spectra: the statement added at the end under a // comment, the result realizable;
+// a file that imports others by relative path is written only beside them (exit 2 otherwise).
+TEST(Repair, SpectraApplyRoundTripsAndRefusesToBreakImports) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("gr1x_repair_spectra_" + std::to_string(::getpid()));
+    fs::create_directories(dir / "a" / "patterns");
+    fs::create_directories(dir / "b");
+    const std::string data = test::source_path("tests/data/spectra/");
+    fs::copy_file(data + "patterns/Responds.spectra", dir / "a" / "patterns" / "Responds.spectra");
+    const std::string in = (dir / "a" / "u.spectra").string();
+    { std::ofstream(in) << "import \"patterns/Responds.spectra\"\n" << test::read_text(data + "unrealizable.spectra"); }
+    const std::string g = test::gr1x_binary() + " ";
+    const auto away =
+        test::run_command(g + "repair --quiet " + in + " --apply 1 -o " + (dir / "b" / "o.spectra").string());
+    EXPECT_EQ(away.exit_code, 2) << away.output;
+    EXPECT_NE(away.output.find("imports"), std::string::npos) << away.output;
+    const std::string out = (dir / "a" / "o.spectra").string();
+    EXPECT_EQ(test::run_command(g + "repair --quiet " + in + " --apply 1 -o " + out).exit_code, 20);
+    EXPECT_NE(test::read_text(out).find("// gr1x repair: "), std::string::npos);
+    EXPECT_EQ(test::run_command(g + "check --quiet " + out).exit_code, 10);
+    fs::remove_all(dir);
 }
 
 TEST(Repair, SlugsinIsRefusedWithAHint) {
