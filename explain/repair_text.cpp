@@ -1,6 +1,7 @@
 #include "explain/repair_text.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdio>
 
@@ -219,6 +220,24 @@ std::string situations_words(const Gr1Spec& spec, const std::vector<Situation>& 
     return join(out, "; or ");
 }
 
+// How each situation of an added assumption is said: the words before and after its input,
+// for an environment goal, start or move (a move with a state adds "right after a state with").
+struct Wording {
+    std::array<const char*, 2> goal, init, move;
+};
+
+std::vector<std::string> situation_phrases(const Gr1Spec& spec, const RepairCandidate& c, const Wording& w) {
+    const auto& around = c.kind == RepairKind::EnvGoal ? w.goal : c.kind == RepairKind::EnvInit ? w.init : w.move;
+    std::vector<std::string> out;
+    for (const Situation& s : c.situations) {
+        std::string p = around[0] + join(words(spec, s.input, Words::Summary), " and ") + around[1];
+        if (c.kind == RepairKind::EnvSafety && !s.state.empty())
+            p += " right after a state with " + join(words(spec, s.state, Words::Summary), " and ");
+        out.push_back(std::move(p));
+    }
+    return out;
+}
+
 std::string percent(double share) {
     char buf[32];
     std::snprintf(buf, sizeof buf, share >= 0.01 ? "%.0f%%" : "%.2g%%", 100 * share);
@@ -270,20 +289,10 @@ std::string repair_summary(const Gr1Spec& spec, const RepairCandidate& c) {
         return "keep '" + p.sentence + "' (line " + std::to_string(p.pos.line) + ") except " +
                situations_words(spec, c.situations);
     }
-    std::vector<std::string> parts;
-    for (const Situation& s : c.situations) {
-        const std::string in = join(words(spec, s.input, Words::Summary), " and ");
-        if (c.kind == RepairKind::EnvGoal)
-            parts.push_back("the environment does not keep " + in + " forever");
-        else if (c.kind == RepairKind::EnvInit)
-            parts.push_back("the environment does not start with " + in);
-        else if (s.state.empty())
-            parts.push_back("the environment never has " + in);
-        else
-            parts.push_back("the environment never has " + in + " right after a state with " +
-                            join(words(spec, s.state, Words::Summary), " and "));
-    }
-    return "assume that " + join(parts, "; and that ");
+    const Wording w{{"the environment does not keep ", " forever"},
+                    {"the environment does not start with ", ""},
+                    {"the environment never has ", ""}};
+    return "assume that " + join(situation_phrases(spec, c, w), "; and that ");
 }
 
 std::string repair_cost(const Gr1Spec& spec, const RepairCandidate& c) {
@@ -299,20 +308,10 @@ std::string repair_cost(const Gr1Spec& spec, const RepairCandidate& c) {
         return "the robot no longer has to keep '" + spec.part(c.part)[c.index].provenance.sentence + "' " +
                situations_words(spec, c.situations) + " (" + percent(c.restriction) +
                " of the situations: a state and the next input); everywhere else it still must";
-    std::vector<std::string> runs;
-    for (const Situation& s : c.situations) {
-        const std::string in = join(words(spec, s.input, Words::Summary), " and ");
-        if (c.kind == RepairKind::EnvGoal)
-            runs.push_back("the environment keeps " + in + " from some point on");
-        else if (c.kind == RepairKind::EnvInit)
-            runs.push_back("the environment starts with " + in);
-        else
-            runs.push_back("the environment gives " + in +
-                           (s.state.empty()
-                                ? ""
-                                : " right after a state with " + join(words(spec, s.state, Words::Summary), " and ")));
-    }
-    const std::string ruled_out = "runs in which " + join(runs, ", or ") + " are ruled out";
+    const Wording w{{"the environment keeps ", " from some point on"},
+                    {"the environment starts with ", ""},
+                    {"the environment gives ", ""}};
+    const std::string ruled_out = "runs in which " + join(situation_phrases(spec, c, w), ", or ") + " are ruled out";
     if (c.kind == RepairKind::EnvInit)
         return ruled_out + " (" + percent(c.restriction) + " of the environment's starts)";
     if (c.kind == RepairKind::EnvGoal)
