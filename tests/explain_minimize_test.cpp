@@ -14,6 +14,7 @@
 #include "spec/load.h"
 #include "tests/support/paths.h"
 #include "tests/support/random_spec.h"
+#include "tests/support/reference_solver.h"
 
 namespace gr1x {
 namespace {
@@ -196,6 +197,53 @@ TEST(MinimalCores, PipelineCoresOnRandomSpecsPassBothChecks) {
         EXPECT_FALSE(realizable_direct(c.spec, c.groups, reported)) << e.method;
     }
     EXPECT_GT(by_sat, 20U);  // the SAT route, not only the fallback, is exercised
+}
+
+// The groups of a CoreSet: its safeties, goals and (under env-all-sys-exists) initial lines.
+std::vector<bool> groups_of(const std::vector<GroupRef>& groups, const CoreSet& core) {
+    std::vector<bool> keep(groups.size(), false);
+    for (size_t g = 0; g < groups.size(); ++g) {
+        const auto& list = groups[g].part == Part::SysGoals  ? core.goals
+                           : groups[g].part == Part::SysInit ? core.init
+                                                             : core.safety;
+        keep[g] = std::find(list.begin(), list.end(), groups[g].index) != list.end();
+    }
+    return keep;
+}
+
+bool reference_realizable(const Gr1Spec& spec, const std::vector<GroupRef>& groups, const std::vector<bool>& keep) {
+    return test::reference_solve(restrict_guarantees(spec, groups, keep)).realizable(spec.init);
+}
+
+// Under both semantics, the reported core with the context it names (every initial line
+// under `all`, the core's own under env-all-sys-exists) is unrealizable for the brute-force
+// reference solver, and removing any one of its lines, initial lines included under
+// env-all-sys-exists, makes it realizable.
+TEST(MinimalCores, ReportedCoresAreMinimalForTheReferenceSolverUnderBothSemantics) {
+    size_t with_init = 0;
+    size_t per_semantics[2] = {0, 0};
+    for (const auto& c : unrealizable_cases(80)) {
+        ExplainOptions o;
+        o.minimize = true;
+        const Explanation e = explain(c.spec, o);
+        ASSERT_TRUE(e.explained);
+        ++per_semantics[c.spec.init == InitSemantics::All ? 0 : 1];
+        if (c.spec.init == InitSemantics::All) {
+            EXPECT_TRUE(e.core.init.empty());
+        }
+        with_init += e.core.init.empty() ? 0 : 1;
+        std::vector<bool> keep = groups_of(c.groups, e.core);
+        EXPECT_FALSE(reference_realizable(c.spec, c.groups, keep)) << e.method;
+        for (size_t g = 0; g < keep.size(); ++g) {
+            if (!keep[g]) continue;
+            keep[g] = false;
+            EXPECT_TRUE(reference_realizable(c.spec, c.groups, keep)) << e.method << ": group " << g << " not needed";
+            keep[g] = true;
+        }
+    }
+    EXPECT_GT(per_semantics[0], 20U);
+    EXPECT_GT(per_semantics[1], 20U);
+    EXPECT_GT(with_init, 0U);  // some core needs a system initial line under env-all-sys-exists
 }
 
 }  // namespace
