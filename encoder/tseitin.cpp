@@ -225,10 +225,10 @@ void Encoding::check_combinations(const Formula& f) const {
             throw std::logic_error("Encoding: unknown variable " + std::to_string(term.first.var));
     const uint64_t n = combination_count(f.sum(), vars_);
     if (n > kMaxCombinations)
-        throw std::runtime_error("the comparison `" + to_string(f, vars_) + "` has more than " +
-                                 std::to_string(kMaxCombinations) +
-                                 " value combinations; the SAT encoding enumerates them one by one: "
-                                 "use smaller domains or fewer variables in one comparison");
+        throw ResourceLimit("the comparison `" + to_string(f, vars_) + "` has more than " +
+                            std::to_string(kMaxCombinations) +
+                            " value combinations; the SAT encoding enumerates them one by one: "
+                            "use smaller domains or fewer variables in one comparison");
 }
 
 std::vector<Lit> Encoding::combination_clause(const Formula& f, const std::vector<int32_t>& values, uint32_t step) {
@@ -238,7 +238,79 @@ std::vector<Lit> Encoding::combination_clause(const Formula& f, const std::vecto
     return c;
 }
 
+bool Encoding::by_pairs(const Formula& f) const {
+    const auto& terms = f.sum().terms;
+    return terms.size() == 2 && terms[0].first.var < vars_.size() && terms[1].first.var < vars_.size() &&
+           combination_count(f.sum(), vars_) > kPairTableFrom;
+}
+
+template <class F>
+void Encoding::for_each_first_value(const Formula& f, F&& fn) const {
+    const auto& [r0, c0] = f.sum().terms[0];
+    const auto& [r1, c1] = f.sum().terms[1];
+    const Variable& v0 = vars_[r0.var];
+    const Variable& v1 = vars_[r1.var];
+    std::vector<int32_t> holding, failing;
+    for (int64_t a = v0.lo; a <= v0.hi; ++a) {
+        holding.clear();
+        failing.clear();
+        for (int64_t b = v1.lo; b <= v1.hi; ++b)
+            (compare_holds(f.sum().constant + c0 * a + c1 * b, f.cmp_op()) ? holding : failing)
+                .push_back(static_cast<int32_t>(b));
+        fn(static_cast<int32_t>(a), holding, failing);
+    }
+}
+
+/*--------------------------------------------------------------------------------------
+ | x <-> (c0 t0 + c1 t1 + k op 0), per value a of t0, with H the values b of t1 under which
+ | it holds and F the rest. t1 is one-hot, so "t1 in H" is "t1 not in F": each direction
+ | takes the shorter form.
+ |   x -> holds:   [t0=a] & x -> OR H,   or  [t0=a] & [t1=b] -> !x for each b in F;
+ |   !x -> fails:  [t0=a] & !x -> OR F,  or  [t0=a] & [t1=b] -> x  for each b in H.
+ *------------------------------------------------------------------------------------*/
+Lit Encoding::pair_literal(const Formula& f, uint32_t step, GroupId group) {
+    const Lit x = cnf_.new_var();
+    const VarRef r0 = f.sum().terms[0].first;
+    const VarRef r1 = f.sum().terms[1].first;
+    auto direction = [&](Lit at, Lit when, const std::vector<int32_t>& to, const std::vector<int32_t>& not_to) {
+        if (not_to.size() <= to.size()) {
+            for (const int32_t b : not_to) cnf_.add_clause({-at, -ref_literal(r1, b, step), -when}, group, step);
+            return;
+        }
+        std::vector<Lit> c{-at, -when};
+        for (const int32_t b : to) c.push_back(ref_literal(r1, b, step));
+        cnf_.add_clause(std::move(c), group, step);
+    };
+    for_each_first_value(f, [&](int32_t a, const std::vector<int32_t>& holding, const std::vector<int32_t>& failing) {
+        const Lit at = ref_literal(r0, a, step);
+        direction(at, x, holding, failing);
+        direction(at, -x, failing, holding);
+    });
+    return x;
+}
+
+// The comparison (or its negation) as top clauses: per value a of t0, t1 takes one of the
+// b's under which it has the wanted truth value (or, when those are many, none of the others).
+void Encoding::add_pair_compare(const Formula& f, bool positive, const Target& to) {
+    const VarRef r0 = f.sum().terms[0].first;
+    const VarRef r1 = f.sum().terms[1].first;
+    for_each_first_value(f, [&](int32_t a, const std::vector<int32_t>& holding, const std::vector<int32_t>& failing) {
+        const auto& good = positive ? holding : failing;
+        const auto& bad = positive ? failing : holding;
+        const Lit at = ref_literal(r0, a, to.step);
+        if (bad.empty()) return;
+        if (bad.size() <= good.size()) {
+            for (const int32_t b : bad) add_top_clause({-at, -ref_literal(r1, b, to.step)}, to);
+            return;
+        }
+        std::vector<Lit> c{-at};
+        for (const int32_t b : good) c.push_back(ref_literal(r1, b, to.step));
+        add_top_clause(std::move(c), to);
+    });
+}
+
 Lit Encoding::compare_literal(const Formula& f, uint32_t step, GroupId group) {
+    if (by_pairs(f)) return pair_literal(f, step, group);
     check_combinations(f);
     const auto& terms = f.sum().terms;
     if (terms.size() == 1 && (f.cmp_op() == CmpOp::Eq || f.cmp_op() == CmpOp::Ne) &&
@@ -281,6 +353,7 @@ void Encoding::add_top_clause(std::vector<Lit> lits, const Target& to) {
 }
 
 void Encoding::add_compare(const Formula& f, bool positive, const Target& to) {
+    if (by_pairs(f)) return add_pair_compare(f, positive, to);
     check_combinations(f);
     Combinations combos(f.sum(), vars_);
     do {

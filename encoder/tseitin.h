@@ -9,7 +9,10 @@
 // A formula at step t reads its current variables at step t and its primed variables at
 // step t + 1. Sub-formulas get Tseitin variables defined by equivalences; a comparison
 // (sum op 0) is expanded over the value combinations of its variables (one clause per
-// combination, relying on the one-hot literals), at most `kMaxCombinations` of them.
+// combination, relying on the one-hot literals), at most `kMaxCombinations` of them; one
+// of two variables over more than kPairTableFrom combinations (`region' = region`) is
+// encoded per value of its first variable instead, by the values of the second under
+// which it holds or fails (whichever are fewer), so its size follows the two domains' sum.
 // The defining clauses of a formula go to the group it is encoded for; the exactly-one
 // clauses and the constant TRUE are hard.
 #pragma once
@@ -36,6 +39,7 @@ struct Atom {
 };
 
 inline constexpr uint64_t kMaxCombinations = uint64_t{1} << 16;
+inline constexpr uint64_t kPairTableFrom = 1024;
 
 class Encoding {
 public:
@@ -50,7 +54,8 @@ public:
     // The literal [var = value] at `step`; the FALSE literal when value is outside the domain.
     [[nodiscard]] Lit value_literal(uint32_t var, int32_t value, uint32_t step);
     // A literal equivalent to `f` at `step`; its defining clauses belong to `group`.
-    // Throws std::runtime_error when a comparison has more than kMaxCombinations value combinations.
+    // Throws ResourceLimit when a comparison of three or more variables has more than
+    // kMaxCombinations value combinations.
     [[nodiscard]] Lit literal(const Formula& f, uint32_t step, GroupId group = kHard);
     // Adds `f` at `step` as a constraint of `group` (top-level conjunctions and disjunctions
     // become clauses directly, without Tseitin variables); with a guard literal g, adds g -> f.
@@ -81,6 +86,13 @@ private:
     void add_polar(const Formula& f, bool positive, const Target& to);
     void add_top_clause(std::vector<Lit> lits, const Target& to);
     void check_combinations(const Formula& f) const;
+    [[nodiscard]] bool by_pairs(const Formula& f) const;
+    // For each value a of the first term's variable: the values of the second's under which
+    // the comparison holds (`holding`) and the rest, in domain order.
+    template <class F>
+    void for_each_first_value(const Formula& f, F&& fn) const;
+    [[nodiscard]] Lit pair_literal(const Formula& f, uint32_t step, GroupId group);
+    void add_pair_compare(const Formula& f, bool positive, const Target& to);
     [[nodiscard]] std::vector<Lit> combination_clause(const Formula& f, const std::vector<int32_t>& values,
                                                       uint32_t step);
     void create_variable(uint32_t var, uint32_t step);

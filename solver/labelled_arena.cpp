@@ -314,7 +314,7 @@ Arena LabelledArena::filtered(const KeptConjuncts& keep, bool with_states) const
     a.inputs = b.inputs;
     const uint32_t words = b.codec.words();
     if (with_states) a.packed.reserve(size_t{words} * order.size());
-    std::vector<uint32_t> kept;  // new edge -> base edge
+    std::vector<uint32_t> kept;                              // new edge -> base edge
     const size_t bound = free_edges_.size() + extra.size();  // the allowed edges, reached or not
     kept.reserve(bound);
     a.edge_target.reserve(bound);

@@ -197,8 +197,7 @@ private:
                 if (--count_of_state(s) == 0) attract(y, s, layer + 1, rank, tail);
             }
         }
-        if (cell != nullptr)
-            y.for_each([&](uint32_t s) { (*cell)[s] = 0; });
+        if (cell != nullptr) y.for_each([&](uint32_t s) { (*cell)[s] = 0; });
         return y;
     }
 

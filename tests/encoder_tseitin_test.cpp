@@ -4,6 +4,7 @@
 
 #include <map>
 #include <random>
+#include <tuple>
 
 #include "encoder/sat.h"
 #include "encoder/tseitin.h"
@@ -182,6 +183,46 @@ TEST(EncoderTseitin, AtomsNameTheValueLiterals) {
     EXPECT_EQ(enc.value_literal(2, 7, 0), -enc.true_literal()) << "a value outside the domain is FALSE";
 }
 
+// Comparisons of two variables over more than kPairTableFrom value combinations (encoded
+// per value of the first variable) agree with the evaluator, as literals of either sign
+// and as added constraints, on every assignment.
+TEST(EncoderTseitin, LargeTwoVariableComparisonsAgreeWithTheEvaluator) {
+    const std::vector<Variable> vs{Variable::integer("p", Player::Sys, 0, 39),
+                                   Variable::integer("q", Player::Env, -3, 36)};
+    ASSERT_GT(uint64_t{40} * 40, kPairTableFrom);
+    const VarRef p{0, true};
+    const VarRef q{1, false};
+    std::vector<Formula> fs;
+    for (const CmpOp op : {CmpOp::Eq, CmpOp::Ne, CmpOp::Lt, CmpOp::Le, CmpOp::Gt, CmpOp::Ge})
+        for (const auto& [cp, cq, k] : std::vector<std::tuple<int32_t, int32_t, int64_t>>{
+                 {1, -1, 0}, {1, 2, -30}, {3, -1, 5}, {-2, -1, 40}, {1, 1, 100}})
+            fs.push_back(Formula::compare(LinearSum{{{p, cp}, {q, cq}}, k}, op, LinearSum::of(int64_t{0})));
+    const auto all = assignments({p, q}, vs);
+    for (const Formula& f : fs) {
+        Encoding enc(vs);
+        const Lit x = enc.literal(f, 2);
+        Encoding added(vs);
+        added.add(f, 2);
+        std::vector<std::vector<Lit>> fixes, added_fixes;
+        for (const auto& a : all) {
+            fixes.push_back(fixing(enc, a, 2));
+            added_fixes.push_back(fixing(added, a, 2));
+        }
+        SatSolver s = make_solver(enc.cnf());
+        SatSolver sa = make_solver(added.cnf());
+        for (size_t k = 0; k < all.size(); ++k) {
+            const bool truth = eval(f, all[k]);
+            auto with = fixes[k];
+            with.push_back(x);
+            ASSERT_EQ(s.solve(with), truth) << to_string(f, vs);
+            with.back() = -x;
+            ASSERT_EQ(s.solve(with), !truth) << to_string(f, vs);
+            ASSERT_EQ(sa.solve(added_fixes[k]), truth) << to_string(f, vs);
+        }
+        EXPECT_LT(enc.cnf().clauses().size(), size_t{40} * 40) << "encoded per value, not per combination";
+    }
+}
+
 TEST(EncoderTseitin, TooManyValueCombinationsIsAClearError) {
     std::vector<Variable> vs;
     LinearSum sum;
@@ -193,11 +234,11 @@ TEST(EncoderTseitin, TooManyValueCombinationsIsAClearError) {
     const Formula f = Formula::compare(sum, CmpOp::Eq, LinearSum::of(int64_t{7}));
     try {
         enc.add(f, 0);
-        FAIL() << "expected std::runtime_error";
-    } catch (const std::runtime_error& e) {
+        FAIL() << "expected ResourceLimit";
+    } catch (const ResourceLimit& e) {
         EXPECT_NE(std::string(e.what()).find("value combinations"), std::string::npos) << e.what();
     }
-    EXPECT_THROW((void)enc.literal(f, 0), std::runtime_error);
+    EXPECT_THROW((void)enc.literal(f, 0), ResourceLimit);
 }
 
 }  // namespace
