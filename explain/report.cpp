@@ -104,6 +104,51 @@ std::string situation(const Gr1Spec& spec, const Valuation& v, Player who) {
     return where + (on.empty() ? "" : std::string(where.empty() ? "" : ", ") + "with " + join(on, ", "));
 }
 
+// Up to this many situations of a livelock trap are listed one by one; more are summarised.
+constexpr size_t kListedPlaces = 8;
+
+// "0..7, 16..23, 40" for the sorted values of an integer variable.
+std::string ranges(const Variable& var, const std::vector<int32_t>& values) {
+    std::vector<std::string> parts;
+    for (size_t i = 0; i < values.size();) {
+        size_t j = i;
+        while (j + 1 < values.size() && values[j + 1] == values[j] + 1) ++j;
+        parts.push_back(var.value_name(values[i]) + (j > i ? ".." + var.value_name(values[j]) : ""));
+        i = j + 1;
+    }
+    return join(parts, ", ");
+}
+
+// What the valuations share, variable by variable: "in r1, r2 or r3 (and 40 more), beep0
+// on or off" (only `who`'s variables; a variable that never changes is said once).
+std::string summary(const Gr1Spec& spec, const std::vector<Valuation>& vs, Player who) {
+    constexpr size_t kNamed = 12;
+    std::vector<std::string> parts;
+    for (size_t k = 0; k < spec.variables.size(); ++k) {
+        const Variable& var = spec.variables[k];
+        if (var.player != who) continue;
+        std::set<int32_t> seen;
+        for (const Valuation& v : vs) seen.insert(v[k]);
+        const std::vector<int32_t> values(seen.begin(), seen.end());
+        if (var.type == VarType::Boolean) {
+            parts.push_back(var.name + (values.size() == 2 ? " on or off" : values[0] != 0 ? " on" : " off"));
+        } else if (var.role == VarRole::Location) {
+            std::vector<std::string> names;
+            for (size_t i = 0; i < values.size() && i < kNamed; ++i)
+                names.push_back(spec.value_words(static_cast<uint32_t>(k), values[i]));
+            const size_t more = values.size() > kNamed ? values.size() - kNamed : 0;
+            parts.push_back("in " + join(names, ", ") + (more > 0 ? " and " + std::to_string(more) + " more" : ""));
+        } else if (var.type == VarType::Integer) {
+            parts.push_back(var.name + " in " + ranges(var, values));
+        } else {
+            std::vector<std::string> names;
+            for (const int32_t x : values) names.push_back(var.value_name(x));
+            parts.push_back(var.name + " in {" + join(names, ", ") + "}");
+        }
+    }
+    return join(parts, "; ");
+}
+
 std::string fixes_text(const RepairSearch* fixes) {
     return fixes ? "\nHow to fix it: " + repair_list_text(*fixes) : "";
 }
@@ -126,6 +171,21 @@ std::vector<MarkedLine> marked_lines(const Gr1Spec& spec, const CoreSet& core) {
     return out;
 }
 
+TrapSituations trap_situations(const Gr1Spec& spec, const Explanation& e) {
+    TrapSituations t;
+    if (!e.result.counterstrategy) return t;
+    const Counterstrategy& cs = *e.result.counterstrategy;
+    std::set<std::string> places, inputs;
+    for (const uint32_t q : e.trap_nodes) {
+        if (places.insert(situation(spec, cs.nodes[q].state, Player::Sys)).second) t.robot.push_back(cs.nodes[q].state);
+        if (inputs.insert(situation(spec, cs.nodes[q].input, Player::Env)).second)
+            t.environment.push_back(cs.nodes[q].input);
+    }
+    t.places.assign(places.begin(), places.end());
+    t.inputs.assign(inputs.begin(), inputs.end());
+    return t;
+}
+
 std::vector<std::string> witness(const Gr1Spec& spec, const Explanation& e) {
     std::vector<std::string> out;
     for (const auto& d : e.deadlocks) {
@@ -138,17 +198,19 @@ std::vector<std::string> witness(const Gr1Spec& spec, const Explanation& e) {
     if (e.deadlocks_skipped > 0)
         out.push_back("(" + std::to_string(e.deadlocks_skipped) + " more deadlocks are not listed)");
     if (!e.trap_nodes.empty() && e.result.counterstrategy) {
-        const Counterstrategy& cs = *e.result.counterstrategy;
-        std::set<std::string> places, inputs;
-        for (const uint32_t q : e.trap_nodes) {
-            places.insert(situation(spec, cs.nodes[q].state, Player::Sys));
-            inputs.insert(situation(spec, cs.nodes[q].input, Player::Env));
-        }
+        const TrapSituations t = trap_situations(spec, e);
         std::string goal;
         if (e.goal) goal = " from reaching '" + spec.part(Part::SysGoals)[*e.goal].provenance.sentence + "'";
-        out.push_back("The environment keeps the robot" + goal + ": the robot stays " +
-                      join({places.begin(), places.end()}, "; ") + ", while the environment " +
-                      join({inputs.begin(), inputs.end()}, " or ") + ".");
+        const std::string places =
+            t.places.size() <= kListedPlaces
+                ? join(t.places, "; ")
+                : "in " + std::to_string(t.places.size()) + " situations (" + summary(spec, t.robot, Player::Sys) + ")";
+        const std::string inputs = t.inputs.size() <= kListedPlaces
+                                       ? join(t.inputs, " or ")
+                                       : "gives " + std::to_string(t.inputs.size()) + " inputs (" +
+                                             summary(spec, t.environment, Player::Env) + ")";
+        out.push_back("The environment keeps the robot" + goal + ": the robot stays " + places +
+                      ", while the environment " + inputs + ".");
     }
     for (const auto& r : topology_regions(spec, e.core)) {
         if (!spec.workspace) break;
@@ -243,6 +305,10 @@ nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e, const Repa
                      {"realizability_checks", e.verify_checks},
                      {"witness", witness(spec, e)},
                      {"notes", e.notes}};
+        if (!e.trap_nodes.empty()) {
+            const TrapSituations t = trap_situations(spec, e);
+            j["core"]["trap"] = {{"robot", t.places}, {"environment", t.inputs}};
+        }
     }
     // A core given as guarantee groups: every group (initial conditions too), with its name when it has one.
     auto group_sentences = [&](const std::vector<GroupRef>& core) {

@@ -27,6 +27,15 @@ std::vector<MarkedLine> marked_lines(const Gr1Spec& spec, const CoreSet& core);
 // the explanation relies on.
 std::vector<std::string> witness(const Gr1Spec& spec, const Explanation& e);
 
+// A livelock trap's distinct situations in words: the robot's places (state, robot part)
+// and the environment's inputs, sorted, and one valuation per distinct situation (in the
+// order met). The witness lists up to eight of each and summarises more; JSON lists all.
+struct TrapSituations {
+    std::vector<std::string> places, inputs;
+    std::vector<Valuation> robot, environment;
+};
+TrapSituations trap_situations(const Gr1Spec& spec, const Explanation& e);
+
 // With `fixes`, the reports end with "How to fix it": the verified repair suggestions.
 std::string text_report(const Gr1Spec& spec, const Explanation& e, bool colour, const RepairSearch* fixes = nullptr);
 nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e, const RepairSearch* fixes = nullptr);

@@ -132,5 +132,25 @@ TEST(ExplainCores, RealizableSpecHasNoHighlights) {
     EXPECT_TRUE(j["core"].is_null());
 }
 
+// A corridor of 20 cells whose door at cell 10 the environment may keep shut: the livelock
+// trap is cells 0..9 (by hand: the robot moves one cell at a time and never passes the
+// door). The witness summarises its ten situations; JSON lists each one.
+TEST(ExplainCores, ALargeTrapIsSummarisedAndListedInJson) {
+    const std::string text =
+        "[INPUT]\ndoor\n\n[OUTPUT]\npos:0...19\n\n[SYS_INIT]\npos = 0\n\n[SYS_TRANS]\n"
+        "door' -> !(pos' = 10)\npos' <= pos + 1\npos' + 1 >= pos\n\n[SYS_LIVENESS]\npos = 19\n";
+    const Gr1Spec spec = parse_spec(text, "corridor.structuredslugs");
+    const Explanation e = explain(spec, ExplainOptions{});
+    ASSERT_TRUE(e.explained);
+    const auto w = witness(spec, e);
+    ASSERT_FALSE(w.empty());
+    EXPECT_NE(w.back().find("the robot stays in 10 situations (pos in 0..9)"), std::string::npos) << w.back();
+    const auto j = json_report(spec, e);
+    std::set<std::string> robot(j["core"]["trap"]["robot"].begin(), j["core"]["trap"]["robot"].end());
+    std::set<std::string> expected;
+    for (int k = 0; k < 10; ++k) expected.insert("with pos=" + std::to_string(k));
+    EXPECT_EQ(robot, expected);
+}
+
 }  // namespace
 }  // namespace gr1x
