@@ -1,6 +1,6 @@
 // gr1x play: a terminal game in the spirit of LTLMoP's Mopsy. The user plays the robot
 // against the environment's counterstrategy (unrealizable specs) or the environment against
-// the synthesized controller (realizable ones); the game logic is explain/play.h.
+// the synthesized controller (realizable ones); the game logic is explain/play_engine.h, its text explain/play_text.h.
 #include <unistd.h>
 
 #include <fstream>
@@ -11,7 +11,8 @@
 
 #include "cli/common.h"
 #include "explain/explanation.h"
-#include "explain/play.h"
+#include "explain/play_engine.h"
+#include "explain/play_text.h"
 #include "explain/report.h"
 
 namespace gr1x::cli {

@@ -54,13 +54,6 @@ uint64_t combination_count(const LinearSum& sum, const std::vector<Variable>& va
 
 }  // namespace
 
-std::vector<uint32_t> variables_of(const std::vector<Variable>& vars, Player player) {
-    std::vector<uint32_t> out;
-    for (uint32_t i = 0; i < vars.size(); ++i)
-        if (vars[i].player == player) out.push_back(i);
-    return out;
-}
-
 std::vector<uint32_t> all_variables(const std::vector<Variable>& vars) {
     std::vector<uint32_t> out(vars.size());
     for (uint32_t i = 0; i < vars.size(); ++i) out[i] = i;

@@ -93,8 +93,6 @@ private:
     std::vector<std::optional<Atom>> atoms_;  // index v-1
 };
 
-// The variables of `vars` that belong to `player`.
-[[nodiscard]] std::vector<uint32_t> variables_of(const std::vector<Variable>& vars, Player player);
 // Every variable index 0..n-1.
 [[nodiscard]] std::vector<uint32_t> all_variables(const std::vector<Variable>& vars);
 

@@ -46,7 +46,7 @@ std::optional<Valuation> input_without_start(const Gr1Spec& spec) {
     both.ensure_step(0);
     encoder::SatSolver inputs = encoder::make_solver(env.cnf());
     encoder::SatSolver starts = encoder::make_solver(both.cnf());
-    const auto xs = encoder::variables_of(spec.variables, Player::Env);
+    const auto xs = variables_of(spec.variables, Player::Env);
     for (uint32_t k = 0; k < kInputsTried && inputs.solve(); ++k) {
         const Valuation x = env.decode(inputs, 0);
         std::vector<encoder::Lit> fixed, block;

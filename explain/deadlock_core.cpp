@@ -10,6 +10,29 @@
 
 namespace gr1x {
 
+DeadlockMus deadlock_mus(
+    const Gr1Spec& spec, const Valuation& state, const Valuation& input,
+    const std::optional<std::vector<uint32_t>>& within,
+    const std::function<void(const encoder::Cnf&, const std::vector<encoder::GroupId>&)>& on_core) {
+    const encoder::Unrolling u = encoder::unroll_deadlock(spec, state, input);
+    encoder::MusOptions mo;
+    if (within) {
+        mo.groups.emplace();
+        for (const uint32_t c : *within)
+            if (u.group_of_conjunct.at(c) != encoder::kHard) mo.groups->push_back(u.group_of_conjunct[c]);
+    }
+    DeadlockMus d;
+    d.clauses = u.encoding.cnf().clauses().size();
+    const encoder::MusResult mus = encoder::group_mus(u.encoding.cnf(), mo);
+    d.sat_calls = mus.sat_calls;
+    d.unsat = mus.unsat;
+    if (!mus.unsat) return d;
+    if (on_core) on_core(u.encoding.cnf(), mus.core);
+    d.safety = encoder::conjuncts_of(u.encoding.cnf(), mus.core);
+    std::sort(d.safety.begin(), d.safety.end());
+    return d;
+}
+
 void explain_deadlock_cases(const Gr1Spec& spec, const Counterstrategy& cs, const std::vector<uint32_t>& nodes,
                             const std::optional<std::vector<uint32_t>>& within, const ExplainOptions& options,
                             Explanation& e) {
@@ -21,24 +44,17 @@ void explain_deadlock_cases(const Gr1Spec& spec, const Counterstrategy& cs, cons
             ++e.deadlocks_skipped;
             continue;
         }
-        const encoder::Unrolling u = encoder::unroll_deadlock(spec, node.state, node.input);
-        encoder::MusOptions mo;
-        if (within) {
-            mo.groups.emplace();
-            for (const uint32_t c : *within)
-                if (u.group_of_conjunct.at(c) != encoder::kHard) mo.groups->push_back(u.group_of_conjunct[c]);
-        }
-        count_query(e, u.encoding.cnf().clauses().size());
-        const encoder::MusResult mus = encoder::group_mus(u.encoding.cnf(), mo);
+        const std::string name = "deadlock" + std::to_string(e.deadlocks.size());
+        DeadlockMus mus = deadlock_mus(spec, node.state, node.input, within, [&](const auto& cnf, const auto& core) {
+            dump_query(options, cnf, name, core);
+        });
+        count_query(e, mus.clauses);
         e.sat_calls += mus.sat_calls;
         if (!mus.unsat) {
             e.notes.push_back("a deadlock of the counterstrategy has a legal reply (internal inconsistency)");
             continue;
         }
-        dump_query(options, u.encoding.cnf(), "deadlock" + std::to_string(e.deadlocks.size()), mus.core);
-        DeadlockCase d{node.state, node.input, encoder::conjuncts_of(u.encoding.cnf(), mus.core)};
-        std::sort(d.safety.begin(), d.safety.end());
-        e.deadlocks.push_back(std::move(d));
+        e.deadlocks.push_back(DeadlockCase{node.state, node.input, std::move(mus.safety)});
     }
 }
 

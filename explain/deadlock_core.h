@@ -2,11 +2,29 @@
 // of psi_dead names the system safeties that together forbid every reply.
 #pragma once
 
+#include <functional>
 #include <optional>
+#include <vector>
 
+#include "encoder/cnf.h"
 #include "explain/explanation.h"
 
 namespace gr1x {
+
+// The group-MUS of psi_dead at one deadlock (state, input).
+struct DeadlockMus {
+    bool unsat = false;            // no reply of the system is legal there
+    std::vector<uint32_t> safety;  // the SysTrans conjuncts that together forbid every reply, sorted
+    uint64_t sat_calls = 0;
+    uint64_t clauses = 0;  // of the query
+};
+
+// The safety conjuncts (among `within`, default all) that together forbid every reply at
+// (state, input); `on_core` (if any) sees the query and the MUS's groups.
+DeadlockMus deadlock_mus(
+    const Gr1Spec& spec, const Valuation& state, const Valuation& input,
+    const std::optional<std::vector<uint32_t>>& within = std::nullopt,
+    const std::function<void(const encoder::Cnf&, const std::vector<encoder::GroupId>&)>& on_core = {});
 
 // The distinct deadlocks among `nodes` of `cs` (at most options.max_deadlocks explained,
 // the rest counted in e.deadlocks_skipped), each with a group-MUS of psi_dead among the

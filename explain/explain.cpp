@@ -112,13 +112,16 @@ bool core_is_unrealizable(const Gr1Spec& spec, const CoreSet& core, const SolveO
     return !solve(restrict_guarantees(spec, groups, keep_vector(groups, core)), oracle_options(options)).realizable;
 }
 
+SolveResult solve_for_explanation(const Gr1Spec& spec, SolveOptions options) {
+    options.counterstrategy = true;
+    options.diagnose = true;
+    options.counterstrategy_for_failure = true;
+    return solve(spec, options);
+}
+
 Explanation explain(const Gr1Spec& spec, const ExplainOptions& options) {
     Explanation e;
-    SolveOptions so = options.solve;
-    so.counterstrategy = true;
-    so.diagnose = true;
-    so.counterstrategy_for_failure = true;
-    e.result = solve(spec, so);
+    e.result = solve_for_explanation(spec, options.solve);
     if (e.result.realizable) return e;
     const InitSemantics init = options.solve.init.value_or(spec.init);
     if (options.coarse) e.coarse = coarse_core(spec, *e.result.diagnosis);

@@ -82,6 +82,12 @@ void count_query(Explanation& e, uint64_t clauses);
 
 Explanation explain(const Gr1Spec& spec, const ExplainOptions& options);
 
+// The solve an explanation (and `gr1x play`) starts from: `options` with the diagnosis and,
+// when unrealizable, the counterstrategy against what failed
+// (SolveOptions::counterstrategy_for_failure): for a deadlock the safety game's, every play
+// of which ends in a deadlock.
+SolveResult solve_for_explanation(const Gr1Spec& spec, SolveOptions options);
+
 // Is phi_e -> (the core's guarantees + topology + the initial conditions: all of them
 // under `all`, the core's under env-all-sys-exists) unrealizable?
 bool core_is_unrealizable(const Gr1Spec& spec, const CoreSet& core, const SolveOptions& options);

@@ -9,6 +9,7 @@
 #include "explain/html_parts.h"
 #include "explain/html_script.h"
 #include "explain/report.h"
+#include "explain/sentence_words.h"
 #include "graph/preventing_cycles.h"
 #include "graph/strategy_graph.h"
 #include "solver/export/strategy_export.h"
@@ -43,11 +44,6 @@ std::optional<uint32_t> piece_of(const Gr1Spec& spec, const Valuation& state) {
 }
 
 // "from kitchen" for a topology conjunct (its piece in the user's words).
-std::string from_text(const Gr1Spec& spec, const Provenance& p) {
-    const int32_t k = spec.workspace ? spec.workspace->find(p.region) : -1;
-    return "from " + (k < 0 ? p.region : spec.workspace->describe(static_cast<uint32_t>(k)));
-}
-
 TrapStep step_of(const Gr1Spec& spec, const Valuation& state, const Valuation& input, std::optional<uint32_t> node) {
     TrapStep s;
     s.node = node;
@@ -67,10 +63,9 @@ std::vector<std::string> constraint_texts(const Gr1Spec& spec, const std::vector
     std::vector<std::string> out;
     for (const uint32_t k : safety) {
         const Provenance& p = spec.part(Part::SysTrans).at(k).provenance;
-        std::string text = p.origin == Origin::User ? "line " + std::to_string(p.pos.line) + ": " + p.sentence
-                           : p.origin == Origin::Topology
-                               ? "the map: " + from_text(spec, p) + " the robot can only stay or move to a neighbour"
-                               : "generated: " + p.sentence;
+        std::string text = p.origin == Origin::User       ? "line " + std::to_string(p.pos.line) + ": " + p.sentence
+                           : p.origin == Origin::Topology ? "the map: " + topology_words(spec, p.region)
+                                                          : "generated: " + p.sentence;
         if (std::find(out.begin(), out.end(), text) == out.end()) out.push_back(std::move(text));
     }
     return out;

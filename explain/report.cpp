@@ -7,6 +7,7 @@
 
 #include "explain/core_check.h"
 #include "explain/repair_report.h"
+#include "explain/sentence_words.h"
 #include "solver/export/strategy_export.h"
 #include "spec/text_file.h"
 
@@ -150,11 +151,8 @@ std::vector<std::string> witness(const Gr1Spec& spec, const Explanation& e) {
                       join({places.begin(), places.end()}, "; ") + ", while the environment " +
                       join({inputs.begin(), inputs.end()}, " or ") + ".");
     }
-    for (const auto& r : topology_regions(spec, e.core)) {
-        if (!spec.workspace) break;
-        const int32_t idx = spec.workspace->find(r);
-        if (idx < 0) continue;
-        std::string moves = spec.workspace->moves_text(static_cast<uint32_t>(idx));
+    for (const std::string& r : topology_regions(spec, e.core)) {
+        std::string moves = topology_words(spec, r);
         moves[0] = 'F';
         out.push_back(moves + " (the map).");
     }

@@ -50,10 +50,6 @@ Game make_game(const Gr1Spec& spec) {
     return g;
 }
 
-// f with the current state `cur` and the next state `nxt`.
-bool holds(const Formula& f, const Valuation& cur, const Valuation& nxt) {
-    return evaluate(f, [&](VarRef r) { return r.next ? nxt[r.var] : cur[r.var]; });
-}
 bool holds_now(const Formula& f, const Valuation& cur) { return holds(f, cur, cur); }
 
 // Odometer over the domains of `vars` inside a full valuation: first_assignment sets each

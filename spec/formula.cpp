@@ -58,9 +58,7 @@ Formula Formula::compare(const LinearSum& lhs, CmpOp op, const LinearSum& rhs) {
     return Formula(make_node(Node{Kind::Cmp, true, {}, op, std::move(d), {}}));
 }
 
-Formula Formula::equals(VarRef v, int32_t value) {
-    return compare(LinearSum::of(v), CmpOp::Eq, LinearSum::of(value));
-}
+Formula Formula::equals(VarRef v, int32_t value) { return compare(LinearSum::of(v), CmpOp::Eq, LinearSum::of(value)); }
 
 Formula Formula::negate(Formula f) {
     if (f.kind() == Kind::Const) return constant(!f.value());
@@ -236,5 +234,9 @@ Formula partially_evaluate(const Formula& f, const std::function<std::optional<i
 Formula operator!(Formula f) { return Formula::negate(std::move(f)); }
 Formula operator&(Formula a, Formula b) { return Formula::conj({std::move(a), std::move(b)}); }
 Formula operator|(Formula a, Formula b) { return Formula::disj({std::move(a), std::move(b)}); }
+
+bool holds(const Formula& f, const std::vector<int32_t>& cur, const std::vector<int32_t>& next) {
+    return evaluate(f, [&](VarRef r) { return r.next ? next[r.var] : cur[r.var]; });
+}
 
 }  // namespace gr1x

@@ -8,8 +8,8 @@
 
 #include <cstdint>
 #include <functional>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -117,6 +117,9 @@ Formula partially_evaluate(const Formula& f, const std::function<std::optional<i
 // Evaluate under a total valuation: value(VarRef) -> int32_t.
 template <class V>
 bool evaluate(const Formula& f, V&& value);
+
+// `f` on the step from `cur` to `next` (values by variable index): VarRef::next reads `next`.
+bool holds(const Formula& f, const std::vector<int32_t>& cur, const std::vector<int32_t>& next);
 
 }  // namespace gr1x
 

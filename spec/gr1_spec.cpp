@@ -65,6 +65,12 @@ Formula Gr1Spec::conjunction(Part p) const {
     return Formula::conj(std::move(fs));
 }
 
+std::optional<uint32_t> Gr1Spec::location_variable() const {
+    for (uint32_t k = 0; k < variables.size(); ++k)
+        if (variables[k].role == VarRole::Location) return k;
+    return std::nullopt;
+}
+
 std::string Gr1Spec::value_words(uint32_t var, int32_t value) const {
     if (workspace && var == workspace->location_var && variables[var].role == VarRole::Location && value >= 0 &&
         static_cast<size_t>(value) < workspace->pieces.size())

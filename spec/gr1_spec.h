@@ -72,6 +72,8 @@ struct Gr1Spec {
     [[nodiscard]] std::vector<Conjunct>& part(Part p) { return parts[static_cast<size_t>(p)]; }
     [[nodiscard]] const std::vector<Conjunct>& part(Part p) const { return parts[static_cast<size_t>(p)]; }
     [[nodiscard]] std::optional<uint32_t> find_variable(std::string_view name) const;
+    // The robot's location (VarRole::Location), if the spec has one.
+    [[nodiscard]] std::optional<uint32_t> location_variable() const;
     // Appends a variable; throws SourceError at its declaration when the name is taken.
     uint32_t add_variable(Variable v);
     // The conjunction of one part (TRUE when empty).

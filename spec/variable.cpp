@@ -44,4 +44,11 @@ Variable Variable::enumeration(std::string name, Player player, std::vector<std:
     return v;
 }
 
+std::vector<uint32_t> variables_of(const std::vector<Variable>& vars, Player player) {
+    std::vector<uint32_t> out;
+    for (uint32_t i = 0; i < vars.size(); ++i)
+        if (vars[i].player == player) out.push_back(i);
+    return out;
+}
+
 }  // namespace gr1x

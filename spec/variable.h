@@ -50,4 +50,7 @@ struct Variable {
                                 VarRole role = VarRole::Plain);
 };
 
+// The indices of the variables of `vars` that belong to `player`, in declaration order.
+[[nodiscard]] std::vector<uint32_t> variables_of(const std::vector<Variable>& vars, Player player);
+
 }  // namespace gr1x

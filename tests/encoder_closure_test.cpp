@@ -70,7 +70,7 @@ void for_each_valuation(const Gr1Spec& spec, Player player, Valuation v, F&& f) 
     }
 }
 
-bool holds(const Formula& f, const Valuation& cur, const Valuation& next) {
+bool step_holds(const Formula& f, const Valuation& cur, const Valuation& next) {
     return evaluate(f, [&](VarRef r) { return r.next ? next[r.var] : cur[r.var]; });
 }
 
@@ -86,7 +86,7 @@ bool escapes(const Case& c, const ClosureUnrolling& u, const std::set<GroupId>& 
         bool escape = false;
         for_each_valuation(c.spec, Player::Sys, node.input, [&](const Valuation& next) {
             for (uint32_t k = 0; k < trans.size(); ++k)
-                if (on(u.unrolling.group_of_conjunct[k]) && !holds(trans[k].formula, node.state, next)) return;
+                if (on(u.unrolling.group_of_conjunct[k]) && !step_holds(trans[k].formula, node.state, next)) return;
             escape = escape || answered.count(next) == 0;
         });
         if (escape) return true;
@@ -98,7 +98,7 @@ bool escapes(const Case& c, const ClosureUnrolling& u, const std::set<GroupId>& 
     bool escape = false;
     for_each_valuation(c.spec, Player::Sys, *c.query.initial_input, [&](const Valuation& start) {
         for (uint32_t k = 0; k < inits.size(); ++k)
-            if (on(u.init_group[k]) && !holds(inits[k].formula, start, start)) return;
+            if (on(u.init_group[k]) && !step_holds(inits[k].formula, start, start)) return;
         escape = escape || answered.count(start) == 0;
     });
     return escape;

@@ -1,8 +1,9 @@
-// gr1x play: the engine (explain/play.h) and the program, on the bundled hallway examples
+// gr1x play: the engine (explain/play_engine.h) and the program, on the bundled hallway examples
 // and the shared ones. Every claim is checked independently: legal moves against the
 // specification's own safety formulas evaluated here by brute force, sentence lines against
 // the text of the .spec file, the deadlock's colliding sentences by brute force over replies.
-#include "explain/play.h"
+#include "explain/play_engine.h"
+#include "explain/play_text.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -38,7 +39,7 @@ uint32_t spec_line_of(const std::string& path, const std::string& text) {
     return 0;
 }
 
-bool holds(const Formula& f, const Valuation& cur, const Valuation& nxt) {
+bool step_holds(const Formula& f, const Valuation& cur, const Valuation& nxt) {
     return evaluate(f, [&](VarRef r) { return r.next ? nxt[r.var] : cur[r.var]; });
 }
 
@@ -71,7 +72,7 @@ std::vector<Valuation> legal_replies(const Gr1Spec& spec, const Valuation& state
     std::vector<Valuation> out;
     for (const Valuation& next : all_choices(spec, Player::Sys, with_env_of(spec, state, input))) {
         const bool ok = std::all_of(conjuncts.begin(), conjuncts.end(), [&](uint32_t k) {
-            return holds(spec.part(Part::SysTrans)[k].formula, state, next);
+            return step_holds(spec.part(Part::SysTrans)[k].formula, state, next);
         });
         if (ok) out.push_back(next);
     }
@@ -118,8 +119,8 @@ void expect_moves_are_safe_replies(const std::string& path) {
         const Valuation before = game.state();
         const MoveVerdict v = game.apply(std::to_string(pick + 1));
         ASSERT_TRUE(v.accepted) << verdict_text(game, v);
-        EXPECT_TRUE(holds(spec.conjunction(Part::SysTrans), before, game.state()));
-        EXPECT_TRUE(holds(spec.conjunction(Part::EnvTrans), before, game.state()));
+        EXPECT_TRUE(step_holds(spec.conjunction(Part::SysTrans), before, game.state()));
+        EXPECT_TRUE(step_holds(spec.conjunction(Part::EnvTrans), before, game.state()));
     }
     ASSERT_TRUE(game.ending().has_value());
     EXPECT_NE(game.ending()->kind, EndKind::GoalsReached);
@@ -183,7 +184,7 @@ TEST(PlayRobot, RefusedMoveNamesAlwaysCamera) {
         for (const uint32_t k : v.violated) {
             Valuation next = with_env_of(game.spec(), game.state(), *game.pending_input());
             next[*game.spec().find_variable("camera")] = 0;
-            EXPECT_FALSE(holds(game.spec().part(Part::SysTrans)[k].formula, game.state(), next));
+            EXPECT_FALSE(step_holds(game.spec().part(Part::SysTrans)[k].formula, game.state(), next));
         }
         EXPECT_EQ(game.turn(), 0U);
     }
@@ -316,7 +317,7 @@ void expect_controller_answers_legally(const std::string& path, bool expect_refu
             Valuation key = before;
             for (uint32_t k = 0; k < spec.variables.size(); ++k)
                 if (spec.variables[k].player == Player::Env) key[k] = x[k];
-            if (holds(spec.conjunction(Part::EnvTrans), before, x))
+            if (step_holds(spec.conjunction(Part::EnvTrans), before, x))
                 allowed.insert(key);
             else
                 forbidden.push_back(x);
@@ -330,7 +331,7 @@ void expect_controller_answers_legally(const std::string& path, bool expect_refu
                 if (spec.variables[k].player == Player::Env)
                     text += spec.variables[k].name + "=" + std::to_string(x[k]) + " ";
             for (uint32_t k = 0; k < spec.part(Part::EnvTrans).size(); ++k)
-                if (!holds(spec.part(Part::EnvTrans)[k].formula, before, x)) breaks.push_back(k);
+                if (!step_holds(spec.part(Part::EnvTrans)[k].formula, before, x)) breaks.push_back(k);
             const MoveVerdict v = game.apply(text);
             ASSERT_FALSE(v.accepted) << text;
             EXPECT_EQ(v.violated, breaks) << text;
@@ -341,7 +342,7 @@ void expect_controller_answers_legally(const std::string& path, bool expect_refu
         ASSERT_TRUE(game.apply(std::to_string(pick + 1)).accepted);
         const Valuation after = game.state();
         EXPECT_EQ(with_env_of(spec, before, after), with_env_of(spec, before, chosen));
-        EXPECT_TRUE(holds(spec.conjunction(Part::SysTrans), before, after)) << "turn " << turn;
+        EXPECT_TRUE(step_holds(spec.conjunction(Part::SysTrans), before, after)) << "turn " << turn;
     }
     ASSERT_TRUE(game.ending().has_value());
     EXPECT_TRUE(game.ending()->kind == EndKind::GoalsReached || game.ending()->kind == EndKind::TurnLimit);

@@ -407,7 +407,7 @@ struct Explicit {
     std::vector<uint32_t> initial;  // every state with th_e & th_s
 };
 
-bool holds(const Formula& f, const Valuation& cur, const Valuation& nxt) {
+bool step_holds(const Formula& f, const Valuation& cur, const Valuation& nxt) {
     return evaluate(f, [&](VarRef r) { return r.next ? nxt[r.var] : cur[r.var]; });
 }
 
@@ -425,12 +425,12 @@ Explicit explicit_game(const Gr1Spec& spec) {
     const Formula rho_e = spec.conjunction(Part::EnvTrans);
     const Formula rho_s = spec.conjunction(Part::SysTrans);
     for (uint32_t s = 0; s < g.states.size(); ++s) {
-        if (holds(init, g.states[s], g.states[s])) g.initial.push_back(s);
+        if (step_holds(init, g.states[s], g.states[s])) g.initial.push_back(s);
         std::map<std::vector<int32_t>, std::vector<uint32_t>> by_input;
         for (uint32_t t = 0; t < g.states.size(); ++t) {
-            if (!holds(rho_e, g.states[s], g.states[t])) continue;
+            if (!step_holds(rho_e, g.states[s], g.states[t])) continue;
             auto& replies = by_input[env_part(g.states[t])];
-            if (holds(rho_s, g.states[s], g.states[t])) replies.push_back(t);
+            if (step_holds(rho_s, g.states[s], g.states[t])) replies.push_back(t);
         }
         g.moves.emplace_back();
         for (auto& [x, replies] : by_input) g.moves.back().push_back(replies);
@@ -451,9 +451,9 @@ std::vector<LabelledEdge> labelled(const Gr1Spec& spec, const Nodes& nodes) {
         for (uint32_t v : nodes[u].successors) {
             LabelledEdge e{u, v, {}, {}};
             for (const auto& c : spec.part(Part::EnvGoals))
-                e.env.push_back(holds(c.formula, nodes[u].state, nodes[v].state));
+                e.env.push_back(step_holds(c.formula, nodes[u].state, nodes[v].state));
             for (const auto& c : spec.part(Part::SysGoals))
-                e.sys.push_back(holds(c.formula, nodes[u].state, nodes[v].state));
+                e.sys.push_back(step_holds(c.formula, nodes[u].state, nodes[v].state));
             if (e.env.empty()) e.env.push_back(1);
             if (e.sys.empty()) e.sys.push_back(1);
             out.push_back(std::move(e));
@@ -545,13 +545,13 @@ void fill_deadlock_inputs(const Gr1Spec& spec, const Explicit& g, Counterstrateg
     for (auto& n : cs.nodes) {
         if (!n.deadlock) continue;
         for (const Valuation& t : g.states) {
-            if (!holds(rho_e, n.state, t)) continue;
+            if (!step_holds(rho_e, n.state, t)) continue;
             bool reply = false;
             for (const Valuation& u : g.states) {
                 bool same_input = true;
                 for (uint32_t v = 0; v < spec.variables.size(); ++v)
                     if (spec.variables[v].player == Player::Env && u[v] != t[v]) same_input = false;
-                reply = reply || (same_input && holds(rho_s, n.state, u));
+                reply = reply || (same_input && step_holds(rho_s, n.state, u));
             }
             if (!reply) {
                 n.input = t;

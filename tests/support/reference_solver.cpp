@@ -40,7 +40,7 @@ struct Game {
     [[nodiscard]] uint32_t size() const { return static_cast<uint32_t>(states.size()); }
 };
 
-bool holds(const Formula& f, const Valuation& cur, const Valuation& nxt) {
+bool step_holds(const Formula& f, const Valuation& cur, const Valuation& nxt) {
     return evaluate(f, [&](VarRef r) { return r.next ? nxt[r.var] : cur[r.var]; });
 }
 
@@ -88,9 +88,9 @@ Reply make_reply(const std::vector<Formula>& env_goals, const std::vector<Formul
                  uint32_t target, const Valuation& nxt) {
     Reply r{target, 0, 0};
     for (size_t i = 0; i < env_goals.size(); ++i)
-        if (holds(env_goals[i], cur, nxt)) r.env_goals |= uint64_t{1} << i;
+        if (step_holds(env_goals[i], cur, nxt)) r.env_goals |= uint64_t{1} << i;
     for (size_t j = 0; j < sys_goals.size(); ++j)
-        if (holds(sys_goals[j], cur, nxt)) r.sys_goals |= uint64_t{1} << j;
+        if (step_holds(sys_goals[j], cur, nxt)) r.sys_goals |= uint64_t{1} << j;
     return r;
 }
 
@@ -105,10 +105,10 @@ void enumerate_moves(const Gr1Spec& spec, Game& g) {
     for (uint32_t s = 0; s < g.size(); ++s) {
         for (uint32_t x = 0; x < g.nx; ++x) {
             // rho_e reads no next system variable (validate()), so any y' will do here.
-            if (!holds(env_trans, g.states[s], g.states[x * g.ny])) continue;
+            if (!step_holds(env_trans, g.states[s], g.states[x * g.ny])) continue;
             Move m{x, {}};
             for (uint32_t t = x * g.ny; t < (x + 1) * g.ny; ++t)
-                if (holds(sys_trans, g.states[s], g.states[t]))
+                if (step_holds(sys_trans, g.states[s], g.states[t]))
                     m.replies.push_back(make_reply(env_goals, sys_goals, g.states[s], t, g.states[t]));
             g.moves[s].push_back(std::move(m));
         }
@@ -121,8 +121,8 @@ Game make_game(const Gr1Spec& spec, uint64_t max_states) {
     const Formula env_init = spec.conjunction(Part::EnvInit);
     const Formula sys_init = spec.conjunction(Part::SysInit);
     for (const Valuation& s : g.states) {
-        g.env_init.push_back(holds(env_init, s, s) ? 1 : 0);
-        g.sys_init.push_back(holds(sys_init, s, s) ? 1 : 0);
+        g.env_init.push_back(step_holds(env_init, s, s) ? 1 : 0);
+        g.sys_init.push_back(step_holds(sys_init, s, s) ? 1 : 0);
     }
     enumerate_moves(spec, g);
     return g;

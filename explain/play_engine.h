@@ -1,4 +1,4 @@
-// The play mode (`gr1x play`), in the spirit of LTLMoP's Mopsy: the user plays the robot
+// The game engine of `gr1x play`, in the spirit of LTLMoP's Mopsy: the user plays the robot
 // against the environment's counterstrategy of an unrealizable specification (Definition 1
 // of Raman & Kress-Gazit: the environment's inputs come from the counterstrategy), or the
 // environment against the synthesized controller of a realizable one.
@@ -19,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "explain/move_parser.h"
 #include "solver/solve.h"
 #include "spec/gr1_spec.h"
 
@@ -65,9 +66,6 @@ struct Ending {
     std::vector<uint32_t> colliding;  // deadlock: the SysTrans conjuncts that together forbid every reply
 };
 
-// A sentence (conjunct) in words: "FILE:LINE: TEXT", or the map's constraint for topology.
-std::string describe_conjunct(const Gr1Spec& spec, Part part, uint32_t index);
-
 class PlayEngine {
 public:
     // Solves `spec`; throws std::invalid_argument when `options.role` is not playable (the
@@ -100,7 +98,7 @@ private:
     void list_moves();
     void check_end();
     [[nodiscard]] MoveVerdict accept(size_t index);
-    [[nodiscard]] MoveVerdict refuse(std::vector<std::pair<uint32_t, int32_t>> assigned, std::string move) const;
+    [[nodiscard]] MoveVerdict refuse(const Assignment& assigned, std::string move) const;
     [[nodiscard]] std::vector<uint32_t> violated(const Valuation& next) const;
     [[nodiscard]] std::vector<uint32_t> player_vars() const;
     void end_deadlock();
@@ -124,13 +122,5 @@ private:
     std::vector<uint32_t> move_node_;  // node of each legal move
     std::optional<Ending> ending_;
 };
-
-// Text for a turn: the situation (region, sensors, actions), the goal, the legal moves.
-std::string turn_text(const PlayEngine& game);
-// The situation in one line: "region=r4 | sensors: person=1 | actions: camera=1".
-std::string situation_text(const Gr1Spec& spec, const Valuation& v);
-// A verdict in words: accepted (and what the other side did) or refused with the sentences.
-std::string verdict_text(const PlayEngine& game, const MoveVerdict& v);
-std::string ending_text(const Ending& e);
 
 }  // namespace gr1x
