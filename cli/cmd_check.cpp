@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/common.h"
+#include "explain/report.h"
 
 namespace gr1x::cli {
 
@@ -22,8 +23,7 @@ nlohmann::json result_json(const Gr1Spec& spec, const SolveResult& r, const RunS
                      {"init", init_semantics_name(spec.init)},
                      {"unsatisfiable", d.unsatisfiable},
                      {"vacuous", d.vacuous},
-                     {"kind", d.failure == Failure::None ? nlohmann::json(nullptr)
-                                                         : nlohmann::json(std::string(failure_name(d.failure)))},
+                     {"kind", failure_kind_json(d.failure)},
                      {"goal", goal_json(spec, d)},
                      {"summary", d.summary},
                      {"findings", d.findings},

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/common.h"
+#include "spec/text_file.h"
 
 namespace gr1x::cli {
 
@@ -20,12 +21,6 @@ std::string domain_text(const Variable& v) {
         }
     }
     return "?";
-}
-
-std::string joined(const std::vector<std::string>& xs) {
-    std::string out;
-    for (const auto& x : xs) out += (out.empty() ? "" : ", ") + x;
-    return out;
 }
 
 std::vector<std::string> labels_of(const Workspace& ws, const std::vector<uint32_t>& pieces, bool ltlmop) {
@@ -67,8 +62,8 @@ void print_workspace(const Workspace& ws) {
     std::cout << "\nmap (" << ws.pieces.size() << " pieces"
               << (ws.decomposed ? ", decomposed as LTLMoP does" : ", one per region") << "):\n";
     const auto line = [&ws](const std::string& name, const std::vector<uint32_t>& pieces) {
-        std::cout << "  " << name << " = " << (pieces.empty() ? "(nothing)" : joined(labels_of(ws, pieces, false)));
-        if (ws.decomposed) std::cout << "    # RegionMapping: " << joined(labels_of(ws, pieces, true));
+        std::cout << "  " << name << " = " << (pieces.empty() ? "(nothing)" : join(labels_of(ws, pieces, false), ", "));
+        if (ws.decomposed) std::cout << "    # RegionMapping: " << join(labels_of(ws, pieces, true), ", ");
         std::cout << "\n";
     };
     for (const Region& r : ws.regions)

@@ -13,6 +13,7 @@
 #include "graph/preventing_cycles.h"
 #include "graph/strategy_graph.h"
 #include "solver/export/strategy_export.h"
+#include "spec/text_file.h"
 
 namespace gr1x {
 
@@ -71,11 +72,9 @@ std::vector<std::string> constraint_texts(const Gr1Spec& spec, const std::vector
     return out;
 }
 
+// join(), or `none` for no item.
 std::string joined(const std::vector<std::string>& xs, const std::string& sep, const std::string& none) {
-    if (xs.empty()) return none;
-    std::string s;
-    for (const auto& x : xs) s += (s.empty() ? "" : sep) + x;
-    return s;
+    return xs.empty() ? none : join(xs, sep);
 }
 
 std::optional<uint32_t> deadlock_node(const Counterstrategy* cs, const DeadlockCase& d) {

@@ -203,6 +203,10 @@ std::string text_report(const Gr1Spec& spec, const Explanation& e, bool colour, 
     return out.str() + fixes_text(fixes);
 }
 
+nlohmann::json failure_kind_json(Failure f) {
+    return f == Failure::None ? nlohmann::json(nullptr) : nlohmann::json(std::string(failure_name(f)));
+}
+
 nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e, const RepairSearch* fixes) {
     const Diagnosis& d = *e.result.diagnosis;
     auto sentences = [&](const CoreSet& c) {
@@ -215,8 +219,7 @@ nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e, const Repa
     nlohmann::json j{{"verdict", e.result.realizable ? "realizable" : "unrealizable"},
                      {"unsatisfiable", d.unsatisfiable},
                      {"vacuous", d.vacuous},
-                     {"kind", d.failure == Failure::None ? nlohmann::json(nullptr)
-                                                         : nlohmann::json(std::string(failure_name(d.failure)))},
+                     {"kind", failure_kind_json(d.failure)},
                      {"summary", d.summary},
                      {"findings", d.findings}};
     j["goal"] = nullptr;

@@ -27,6 +27,9 @@ std::vector<MarkedLine> marked_lines(const Gr1Spec& spec, const CoreSet& core);
 // the explanation relies on.
 std::vector<std::string> witness(const Gr1Spec& spec, const Explanation& e);
 
+// The "kind" of a failure in JSON reports: "deadlock", "livelock", or null.
+nlohmann::json failure_kind_json(Failure f);
+
 // With `fixes`, the reports end with "How to fix it": the verified repair suggestions.
 std::string text_report(const Gr1Spec& spec, const Explanation& e, bool colour, const RepairSearch* fixes = nullptr);
 nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e, const RepairSearch* fixes = nullptr);

@@ -117,7 +117,7 @@ std::vector<bool> as_mask(const std::vector<uint32_t>& vars, size_t n) {
     return mask;
 }
 
-std::vector<Variable> variables_of(const Gr1Spec& spec, const std::vector<uint32_t>& vars) {
+std::vector<Variable> variables_at(const Gr1Spec& spec, const std::vector<uint32_t>& vars) {
     std::vector<Variable> out;
     for (const uint32_t v : vars) out.push_back(spec.variables[v]);
     return out;
@@ -142,10 +142,10 @@ public:
         a_.num_vars = n_;
         if (options.drop_unread_variables) a_.dropped_vars = unread_variables(spec);
         a_.codec = StateCodec(spec.variables, as_mask(a_.dropped_vars, n_));
-        for (uint32_t v = 0; v < n_; ++v)
-            (spec.variables[v].player == Player::Env ? a_.env_vars : a_.sys_vars).push_back(v);
+        a_.env_vars = variables_of(spec.variables, Player::Env);
+        a_.sys_vars = variables_of(spec.variables, Player::Sys);
         states_ = StateTable(a_.codec, dense_entries(budget.limits()));
-        inputs_ = StateTable(StateCodec(variables_of(spec, a_.env_vars)), dense_entries(budget.limits()));
+        inputs_ = StateTable(StateCodec(variables_at(spec, a_.env_vars)), dense_entries(budget.limits()));
         for (const uint32_t v : states_.numbered())
             (spec.variables[v].player == Player::Env ? env_numbered_ : sys_numbered_).push_back(v);
         collapse_unread(spec);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "solver/state_components.h"
 #include "solver/sys_fixpoint.h"
 
 namespace gr1x {
@@ -32,46 +33,9 @@ GoalSets goals_of(const Arena& a) { return GoalSets{a.env_goals, a.sys_goals}; }
 // components (those with an internal edge in each goal). Linear in the arena.
 Bitset fair_reachable(const Arena& a, const std::vector<const Bitset*>& goals) {
     const uint32_t n = a.num_states();
-    std::vector<uint32_t> index(n, UINT32_MAX), low(n, 0), comp(n, UINT32_MAX), stack;
-    std::vector<std::pair<uint32_t, uint32_t>> call;  // (state, next edge position)
-    std::vector<bool> on_stack(n, false);
-    uint32_t counter = 0, comps = 0;
-    auto edges_begin = [&](uint32_t s) { return a.edge_begin[a.move_begin[s]]; };
-    auto edges_end = [&](uint32_t s) { return a.edge_begin[a.move_begin[s + 1]]; };
-    for (uint32_t root = 0; root < n; ++root) {
-        if (index[root] != UINT32_MAX) continue;
-        call.push_back({root, edges_begin(root)});
-        index[root] = low[root] = counter++;
-        stack.push_back(root);
-        on_stack[root] = true;
-        while (!call.empty()) {
-            auto& [s, e] = call.back();
-            if (e < edges_end(s)) {
-                const uint32_t t = a.edge_target[e++];
-                if (index[t] == UINT32_MAX) {
-                    index[t] = low[t] = counter++;
-                    stack.push_back(t);
-                    on_stack[t] = true;
-                    call.push_back({t, edges_begin(t)});
-                } else if (on_stack[t]) {
-                    low[s] = std::min(low[s], index[t]);
-                }
-                continue;
-            }
-            const uint32_t done = s;
-            call.pop_back();
-            if (!call.empty()) low[call.back().first] = std::min(low[call.back().first], low[done]);
-            if (low[done] != index[done]) continue;
-            uint32_t t = 0;
-            do {
-                t = stack.back();
-                stack.pop_back();
-                on_stack[t] = false;
-                comp[t] = comps;
-            } while (t != done);
-            ++comps;
-        }
-    }
+    const StateComponents sc = state_components(a);
+    const std::vector<uint32_t>& comp = sc.component;
+    const uint32_t comps = sc.count;
     std::vector<std::vector<bool>> covered(comps, std::vector<bool>(goals.size(), false));
     for (uint32_t e = 0; e < a.num_edges(); ++e) {
         const uint32_t s = a.move_state[a.edge_move[e]];
@@ -121,7 +85,7 @@ std::string goal_words(const Gr1Spec& spec, uint32_t j) {
 }
 
 void explain_vacuity(const Gr1Spec& spec, const Arena& a, InitSemantics init, Diagnosis& d,
-                     const ResourceBudget* budget) {
+                      const ResourceBudget* budget) {
     if (a.num_init_groups() == 0) {
         d.vacuous = true;
         d.findings.emplace_back("Environment initial condition is unsatisfiable.");
@@ -166,7 +130,7 @@ void explain_vacuity(const Gr1Spec& spec, const Arena& a, InitSemantics init, Di
 }
 
 void explain_failure(const Gr1Spec& spec, const Arena& a, InitSemantics init, Diagnosis& d,
-                     const ResourceBudget* budget) {
+                      const ResourceBudget* budget) {
     GoalSets safety{{Bitset(a.num_edges(), true)}, {Bitset(a.num_edges(), true)}};
     d.failure = wins(a, safety, init, budget) ? Failure::Livelock : Failure::Deadlock;
     d.unsatisfiable = !cooperatively_satisfiable(a, init);

@@ -7,10 +7,7 @@
 namespace gr1x {
 
 namespace {
-uint32_t width(const SlotDomain& d) {
-    const auto span = static_cast<uint64_t>(static_cast<int64_t>(d.hi) - d.lo);
-    return span == 0 ? 0 : static_cast<uint32_t>(std::bit_width(span));
-}
+uint32_t width(const SlotDomain& d) { return domain_bits(d.lo, d.hi); }
 }  // namespace
 
 MoveEnumerator::MoveEnumerator(std::vector<uint32_t> assign, std::vector<CompiledFormula> conjuncts,

@@ -11,8 +11,7 @@ StateCodec::StateCodec(const std::vector<Variable>& vars, const std::vector<bool
     for (size_t i = 0; i < vars.size(); ++i) {
         const Variable& v = vars[i];
         const bool kept = i >= dropped.size() || !dropped[i];
-        const auto span = static_cast<uint64_t>(int64_t{v.hi} - v.lo);
-        const auto w = span == 0 || !kept ? 0U : static_cast<uint32_t>(std::bit_width(span));
+        const uint32_t w = kept ? domain_bits(v.lo, v.hi) : 0;
         // Keep every variable inside one word.
         if (w > 0 && bits_ / 64 != (bits_ + w - 1) / 64) bits_ = (bits_ / 64 + 1) * 64;
         offset_.push_back(bits_);

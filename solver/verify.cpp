@@ -1,8 +1,8 @@
 // Independent checkers for controllers and counterstrategies.
 //
 // Nothing here shares code with the solver: every move is found by brute force over the
-// variables' domains and every condition is evaluated with gr1x::evaluate on full
-// valuations. Fairness is checked on the strongly connected components (iterative Tarjan)
+// variables' domains and every condition is evaluated with gr1x::holds (spec/formula.h) on
+// full valuations. Fairness is checked on the strongly connected components (iterative Tarjan)
 // of the graph reachable from the initial nodes.
 #include "solver/verify.h"
 
@@ -43,10 +43,8 @@ Game make_game(const Gr1Spec& spec) {
            spec.conjunction(Part::SysTrans),
            goals_of(spec, Part::EnvGoals),
            goals_of(spec, Part::SysGoals),
-           {},
-           {}};
-    for (uint32_t v = 0; v < spec.variables.size(); ++v)
-        (spec.variables[v].player == Player::Env ? g.env_vars : g.sys_vars).push_back(v);
+           variables_of(spec.variables, Player::Env),
+           variables_of(spec.variables, Player::Sys)};
     return g;
 }
 
@@ -109,7 +107,8 @@ std::string node_name(const Game& g, uint32_t id, const Valuation& state) {
 std::string text(const Game& g, const Formula& f) { return "'" + to_string(f, g.spec.variables) + "'"; }
 
 // A valuation has one value per variable, each inside its domain.
-Failure check_valuation(const Game& g, const Valuation& v, const std::vector<uint32_t>& vars, const std::string& what) {
+Failure check_valuation(const Game& g, const Valuation& v, const std::vector<uint32_t>& vars,
+                          const std::string& what) {
     if (v.size() != g.spec.variables.size())
         return what + " has " + std::to_string(v.size()) + " values for " + std::to_string(g.spec.variables.size()) +
                " variables";
@@ -173,7 +172,8 @@ std::vector<std::vector<uint32_t>> adjacency(size_t n, const std::vector<Edge>& 
     return adj;
 }
 
-// Tarjan's algorithm without recursion: the component index of every node.
+// Tarjan's algorithm without recursion: the component index of every node. The checker's
+// own copy, on purpose (the solver's diagnosis has solver/state_components.h).
 class Tarjan {
 public:
     explicit Tarjan(const std::vector<std::vector<uint32_t>>& adj)

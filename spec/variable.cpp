@@ -1,5 +1,7 @@
 #include "spec/variable.h"
 
+#include <bit>
+
 namespace gr1x {
 
 std::optional<int32_t> Variable::value_of(std::string_view label) const {
@@ -49,6 +51,11 @@ std::vector<uint32_t> variables_of(const std::vector<Variable>& vars, Player pla
     for (uint32_t i = 0; i < vars.size(); ++i)
         if (vars[i].player == player) out.push_back(i);
     return out;
+}
+
+uint32_t domain_bits(int64_t lo, int64_t hi) {
+    const auto span = static_cast<uint64_t>(hi - lo);
+    return hi <= lo ? 0 : static_cast<uint32_t>(std::bit_width(span));
 }
 
 }  // namespace gr1x

@@ -50,6 +50,9 @@ struct Variable {
                                 VarRole role = VarRole::Plain);
 };
 
+// The bits of an unsigned value 0..hi-lo: the smallest nb with 2^nb > hi - lo (0 when lo == hi).
+[[nodiscard]] uint32_t domain_bits(int64_t lo, int64_t hi);
+
 // The indices of the variables of `vars` that belong to `player`, in declaration order.
 [[nodiscard]] std::vector<uint32_t> variables_of(const std::vector<Variable>& vars, Player player);
 

@@ -83,6 +83,22 @@ std::string rejection(const Gr1Spec& s, bool goals_may_use_next = false) {
     return "";
 }
 
+// slugs' rule, 2^nb > hi - lo, counted by hand: one value needs no bit, 2 values one, 3 and 4 two.
+TEST(Variable, DomainBits) {
+    EXPECT_EQ(domain_bits(5, 5), 0U);
+    EXPECT_EQ(domain_bits(0, 1), 1U);
+    EXPECT_EQ(domain_bits(0, 2), 2U);
+    EXPECT_EQ(domain_bits(-2, 1), 2U);
+    EXPECT_EQ(domain_bits(0, 4), 3U);
+    EXPECT_EQ(domain_bits(1, 256), 8U);
+    EXPECT_EQ(domain_bits(1, 257), 9U);
+    EXPECT_EQ(domain_bits(INT32_MIN, INT32_MAX), 32U);
+    for (int64_t size = 2; size < 5000; ++size) {
+        const uint32_t nb = domain_bits(0, size - 1);
+        EXPECT_TRUE((int64_t{1} << nb) >= size && (int64_t{1} << (nb - 1)) < size) << size;
+    }
+}
+
 TEST(Validate, NoNextInInitialConditions) {
     EXPECT_EQ(rejection(spec_with(Part::SysInit, b(true))),
               "'next' (a primed variable) is not allowed in sys_init: 'the sentence'");

@@ -15,11 +15,6 @@ struct AutBit {
     uint32_t width;
 };
 
-uint32_t bits_for(const Variable& v) {
-    const auto span = static_cast<uint64_t>(static_cast<int64_t>(v.hi) - v.lo);
-    return span == 0 ? 0 : static_cast<uint32_t>(std::bit_width(span));
-}
-
 std::vector<AutBit> aut_bits(const Gr1Spec& spec, bool env_only) {
     std::vector<AutBit> out;
     // LTLMoP's order: sensors, then actions, customs and memory, then the region bits last.
@@ -37,10 +32,10 @@ std::vector<AutBit> aut_bits(const Gr1Spec& spec, bool env_only) {
             if (v.type == VarType::Boolean) {
                 out.push_back({v.name, k, 0, false, 1});
             } else if (v.role == VarRole::Location) {
-                const uint32_t w = std::max(1U, bits_for(v));
+                const uint32_t w = std::max(1U, domain_bits(v.lo, v.hi));
                 for (uint32_t b = 0; b < w; ++b) out.push_back({"bit" + std::to_string(b), k, b, true, w});
             } else {
-                const uint32_t w = bits_for(v);
+                const uint32_t w = domain_bits(v.lo, v.hi);
                 for (uint32_t b = 0; b < w; ++b) {
                     const std::string suffix =
                         b == 0 ? "@0." + std::to_string(v.lo) + "." + std::to_string(v.hi) : "@" + std::to_string(b);

@@ -71,7 +71,7 @@ public:
         : path_(path), vocab_(vocab), ws_(ws), spec_(spec) {
         const uint32_t regions = spec_.variables[vocab_.location_var()].domain_size();
         regions_ = regions;
-        width_ = std::max(1U, static_cast<uint32_t>(std::bit_width(regions - 1)));
+        width_ = std::max(1U, domain_bits(0, int64_t{regions} - 1));
     }
 
     void run(const std::vector<SpecLine>& lines) {

@@ -27,12 +27,6 @@ Formula interval(VarRef ref, const Variable& var, int64_t a, int64_t b) {
 
 }  // namespace
 
-uint32_t bit_count(int64_t lo, int64_t hi) {
-    uint32_t nb = 0;
-    while (nb < 63 && (int64_t{1} << nb) <= hi - lo) ++nb;
-    return nb;
-}
-
 bool fills_its_bits(int64_t lo, int64_t hi) {
     const int64_t size = hi - lo + 1;
     return size > 0 && (size & (size - 1)) == 0;

@@ -17,7 +17,6 @@ namespace gr1x::slugs {
 // reference to a bit becomes a formula over the variable with about size/2^(k+1) terms.
 inline constexpr int64_t kMaxBitDecodedDomain = 65536;
 
-[[nodiscard]] uint32_t bit_count(int64_t lo, int64_t hi);
 // True when hi - lo + 1 is a power of two: every bit pattern is a value, no range limit needed.
 [[nodiscard]] bool fills_its_bits(int64_t lo, int64_t hi);
 // "x@0.lo.hi" for k = 0, "x@k" otherwise.

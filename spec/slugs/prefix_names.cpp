@@ -12,7 +12,7 @@ PrefixNames::PrefixNames(const std::vector<Variable>& vars) : vars_(vars) {
             continue;
         }
         if (int64_t{v.hi} - v.lo + 1 > kMaxBitDecodedDomain) continue;
-        const uint32_t nb = bit_count(v.lo, v.hi);
+        const uint32_t nb = domain_bits(v.lo, v.hi);
         for (uint32_t k = 0; k < nb; ++k) names_.emplace(bit_name(v, k), Entry{i, true, k});
     }
 }

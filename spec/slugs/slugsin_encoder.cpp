@@ -31,7 +31,7 @@ public:
         const Variable& v = vars_[ref.var];
         Circuit::Word w;
         if (v.type == VarType::Boolean) return {c_.input(bit_token(v, 0, ref.next))};
-        for (uint32_t k = 0; k < bit_count(v.lo, v.hi); ++k) w.push_back(c_.input(bit_token(v, k, ref.next)));
+        for (uint32_t k = 0; k < domain_bits(v.lo, v.hi); ++k) w.push_back(c_.input(bit_token(v, k, ref.next)));
         return w;
     }
 

@@ -42,7 +42,7 @@ std::map<std::string, Group> find_groups(const std::vector<Declared>& names) {
             throw SourceError(d.at, "the integer '" + bit->base + "' has more than " +
                                         std::to_string(kMaxBitDecodedDomain) +
                                         " values; gr1x reads larger ones only from structuredslugs");
-        Group g{*bit, d.player, d.at, bit_count(bit->lo, bit->hi), {}};
+        Group g{*bit, d.player, d.at, domain_bits(bit->lo, bit->hi), {}};
         if (!groups.emplace(bit->base, std::move(g)).second)
             throw SourceError(d.at, "the integer '" + bit->base + "' has a second bit 0 ('" + d.name + "')");
     }

@@ -86,7 +86,7 @@ bool is_slugsin_name(std::string_view n) {
 
 std::string slugsin_declaration(const Variable& v) {
     if (v.type == VarType::Boolean) return v.name + "\n";
-    const uint32_t nb = bit_count(v.lo, v.hi);
+    const uint32_t nb = domain_bits(v.lo, v.hi);
     if (nb == 0)
         return std::string(kNoBitsComment) + " " + v.name + ":" + std::to_string(v.lo) + "..." + std::to_string(v.hi) +
                "\n";
