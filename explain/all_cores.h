@@ -14,8 +14,8 @@
 namespace gr1x {
 
 struct CoreEnumeration {
-    std::vector<std::vector<GroupRef>> cores;  // each minimal; in the order found
-    bool complete = false;                     // false when `max_cores` stopped the search
+    std::vector<std::vector<GuaranteeRef>> cores;  // each minimal; in the order found
+    bool complete = false;                         // false when `max_cores` stopped the search
     uint32_t realizability_checks = 0;
 };
 

@@ -5,7 +5,7 @@
 
 namespace gr1x {
 
-std::vector<bool> keep_vector(const std::vector<GroupRef>& groups, const CoreSet& core) {
+std::vector<bool> keep_vector(const std::vector<GuaranteeRef>& groups, const CoreSet& core) {
     std::vector<bool> keep(groups.size(), false);
     for (size_t g = 0; g < groups.size(); ++g) {
         const Part p = groups[g].part;
@@ -15,7 +15,7 @@ std::vector<bool> keep_vector(const std::vector<GroupRef>& groups, const CoreSet
     return keep;
 }
 
-CoreSet core_of(const std::vector<GroupRef>& groups) {
+CoreSet core_of(const std::vector<GuaranteeRef>& groups) {
     CoreSet c;
     for (const auto& g : groups) {
         if (g.part == Part::SysTrans) c.safety.push_back(g.index);

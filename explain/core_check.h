@@ -9,9 +9,9 @@
 namespace gr1x {
 
 // Which of `groups` a core keeps: its safety conjuncts, initial conditions and goals.
-std::vector<bool> keep_vector(const std::vector<GroupRef>& groups, const CoreSet& core);
+std::vector<bool> keep_vector(const std::vector<GuaranteeRef>& groups, const CoreSet& core);
 // The core made of `groups`.
-CoreSet core_of(const std::vector<GroupRef>& groups);
+CoreSet core_of(const std::vector<GuaranteeRef>& groups);
 // Every SysInit conjunct of origin User, by index: under env-all-sys-exists the starting
 // core of a method that does not look at the initial conditions (the unrollings).
 std::vector<uint32_t> user_initial_conditions(const Gr1Spec& spec);

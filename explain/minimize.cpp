@@ -8,8 +8,8 @@
 
 namespace gr1x {
 
-std::vector<GroupRef> guarantee_groups(const Gr1Spec& spec, InitSemantics init) {
-    std::vector<GroupRef> out;
+std::vector<GuaranteeRef> guarantee_groups(const Gr1Spec& spec, InitSemantics init) {
+    std::vector<GuaranteeRef> out;
     std::vector<Part> parts{Part::SysTrans, Part::SysGoals};
     if (init == InitSemantics::EnvAllSysExists) parts.insert(parts.begin(), Part::SysInit);
     for (const Part p : parts)
@@ -18,8 +18,9 @@ std::vector<GroupRef> guarantee_groups(const Gr1Spec& spec, InitSemantics init) 
     return out;
 }
 
-Gr1Spec restrict_guarantees(const Gr1Spec& spec, const std::vector<GroupRef>& groups, const std::vector<bool>& keep) {
-    std::set<GroupRef> dropped;
+Gr1Spec restrict_guarantees(const Gr1Spec& spec, const std::vector<GuaranteeRef>& groups,
+                            const std::vector<bool>& keep) {
+    std::set<GuaranteeRef> dropped;
     for (size_t g = 0; g < groups.size(); ++g)
         if (!keep[g]) dropped.insert(groups[g]);
     Gr1Spec out = spec;
@@ -32,7 +33,7 @@ Gr1Spec restrict_guarantees(const Gr1Spec& spec, const std::vector<GroupRef>& gr
     return out;
 }
 
-RealizabilityOracle::RealizabilityOracle(const Gr1Spec& spec, std::vector<GroupRef> groups, SolveOptions options)
+RealizabilityOracle::RealizabilityOracle(const Gr1Spec& spec, std::vector<GuaranteeRef> groups, SolveOptions options)
     : spec_(spec), groups_(std::move(groups)), options_(std::move(options)), idle_(groups_.size(), false) {
     const std::vector<uint32_t> idle = idle_safeties(spec);
     for (size_t g = 0; g < groups_.size(); ++g)

@@ -20,16 +20,17 @@ namespace gr1x {
 // A guarantee conjunct that minimization may remove: a SysTrans or SysGoals conjunct of
 // origin User (and SysInit ones under env-all-sys-exists). Initial conditions under `all`,
 // the topology and generated conjuncts stay fixed.
-struct GroupRef {
+struct GuaranteeRef {
     Part part;
     uint32_t index;  // within the part
-    friend auto operator<=>(const GroupRef&, const GroupRef&) = default;
+    friend auto operator<=>(const GuaranteeRef&, const GuaranteeRef&) = default;
 };
 
-std::vector<GroupRef> guarantee_groups(const Gr1Spec& spec, InitSemantics init);
+std::vector<GuaranteeRef> guarantee_groups(const Gr1Spec& spec, InitSemantics init);
 
 // The spec with only the `keep` guarantees among `groups` (the fixed ones all stay).
-Gr1Spec restrict_guarantees(const Gr1Spec& spec, const std::vector<GroupRef>& groups, const std::vector<bool>& keep);
+Gr1Spec restrict_guarantees(const Gr1Spec& spec, const std::vector<GuaranteeRef>& groups,
+                            const std::vector<bool>& keep);
 
 // Realizability of subsets of `groups`, memoized. After focus(), the subsets of the focus
 // are checked on one labelled arena (solver/labelled_arena.h): a fixpoint each, not a rebuild.
@@ -37,7 +38,7 @@ Gr1Spec restrict_guarantees(const Gr1Spec& spec, const std::vector<GroupRef>& gr
 // and dropping them would only enlarge the arena.
 class RealizabilityOracle {
 public:
-    RealizabilityOracle(const Gr1Spec& spec, std::vector<GroupRef> groups, SolveOptions options);
+    RealizabilityOracle(const Gr1Spec& spec, std::vector<GuaranteeRef> groups, SolveOptions options);
     // Is the spec restricted to `keep` realizable?
     bool realizable(const std::vector<bool>& keep);
     // Records an answer known otherwise (e.g. the whole spec, already solved).
@@ -52,7 +53,7 @@ public:
     [[nodiscard]] std::optional<KeptConjuncts> kept(const std::vector<bool>& keep) const;
     [[nodiscard]] uint32_t checks() const { return checks_; }  // solver calls made
     [[nodiscard]] uint32_t arena_builds() const { return arena_builds_; }
-    [[nodiscard]] const std::vector<GroupRef>& groups() const { return groups_; }
+    [[nodiscard]] const std::vector<GuaranteeRef>& groups() const { return groups_; }
     [[nodiscard]] const SolveOptions& options() const { return options_; }
 
 private:
@@ -61,7 +62,7 @@ private:
     [[nodiscard]] bool solve_directly(const std::vector<bool>& keep);
 
     const Gr1Spec& spec_;
-    std::vector<GroupRef> groups_;
+    std::vector<GuaranteeRef> groups_;
     SolveOptions options_;
     std::vector<std::vector<bool>> realizable_sets_, unrealizable_sets_;
     uint32_t checks_ = 0;
@@ -78,7 +79,7 @@ enum class MinimizeMethod : uint8_t {
 };
 
 struct MinimalCore {
-    std::vector<GroupRef> core;
+    std::vector<GuaranteeRef> core;
     MinimizeMethod method = MinimizeMethod::Deletion;
     uint32_t realizability_checks = 0;   // solver calls this minimization made (memo hits are free)
     uint32_t plain_deletion_checks = 0;  // what a plain deletion over all guarantees needs: one per group

@@ -72,9 +72,9 @@ std::string lines_text(const std::vector<uint32_t>& lines) {
 
 // "lines 12, 30" for the guarantees of a core, with their names when they have some (Spectra's
 // asm/gar names): "lines 12 (initialState), 30".
-std::string groups_text(const Gr1Spec& spec, const std::vector<GroupRef>& groups) {
+std::string groups_text(const Gr1Spec& spec, const std::vector<GuaranteeRef>& groups) {
     std::map<uint32_t, std::vector<std::string>> lines;
-    for (const GroupRef& g : groups) {
+    for (const GuaranteeRef& g : groups) {
         const Provenance& p = spec.part(g.part)[g.index].provenance;
         if (p.pos.line == 0) continue;
         auto& names = lines[p.pos.line];
@@ -246,9 +246,9 @@ nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e, const Repa
                      {"notes", e.notes}};
     }
     // A core given as guarantee groups: every group (initial conditions too), with its name when it has one.
-    auto group_sentences = [&](const std::vector<GroupRef>& core) {
+    auto group_sentences = [&](const std::vector<GuaranteeRef>& core) {
         nlohmann::json list = nlohmann::json::array();
-        for (const GroupRef& g : core) {
+        for (const GuaranteeRef& g : core) {
             const auto& p = spec.part(g.part)[g.index].provenance;
             list.push_back({{"line", p.pos.line}, {"text", p.sentence}, {"part", part_name(g.part)}});
             if (!p.name.empty()) list.back()["name"] = p.name;

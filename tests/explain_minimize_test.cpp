@@ -21,14 +21,14 @@ namespace {
 
 using Subset = uint32_t;  // bit g: group g kept
 
-bool realizable_direct(const Gr1Spec& spec, const std::vector<GroupRef>& groups, Subset s) {
+bool realizable_direct(const Gr1Spec& spec, const std::vector<GuaranteeRef>& groups, Subset s) {
     std::vector<bool> keep(groups.size());
     for (size_t g = 0; g < groups.size(); ++g) keep[g] = ((s >> g) & 1U) != 0;
     return solve(restrict_guarantees(spec, groups, keep), SolveOptions{}).realizable;
 }
 
 // Every minimal unrealizable subset, by solving all 2^n subsets.
-std::set<Subset> brute_force_cores(const Gr1Spec& spec, const std::vector<GroupRef>& groups) {
+std::set<Subset> brute_force_cores(const Gr1Spec& spec, const std::vector<GuaranteeRef>& groups) {
     const Subset all = (Subset{1} << groups.size()) - 1;
     std::vector<char> unreal(all + 1);
     for (Subset s = 0; s <= all; ++s) unreal[s] = realizable_direct(spec, groups, s) ? 0 : 1;
@@ -43,7 +43,7 @@ std::set<Subset> brute_force_cores(const Gr1Spec& spec, const std::vector<GroupR
     return cores;
 }
 
-Subset subset_of(const std::vector<GroupRef>& groups, const std::vector<GroupRef>& core) {
+Subset subset_of(const std::vector<GuaranteeRef>& groups, const std::vector<GuaranteeRef>& core) {
     Subset s = 0;
     for (size_t g = 0; g < groups.size(); ++g)
         if (std::find(core.begin(), core.end(), groups[g]) != core.end()) s |= Subset{1} << g;
@@ -52,7 +52,7 @@ Subset subset_of(const std::vector<GroupRef>& groups, const std::vector<GroupRef
 
 struct Case {
     Gr1Spec spec;
-    std::vector<GroupRef> groups;
+    std::vector<GuaranteeRef> groups;
 };
 
 // Unrealizable random specs with 1 to 8 guarantee groups.
@@ -135,7 +135,7 @@ TEST(MinimalCores, QuickXplainNeedsFewerChecksOnALargeGuaranteeSet) {
     RealizabilityOracle by_qx(spec, groups, SolveOptions{});
     const MinimalCore d = minimize_core(by_deletion, {}, MinimizeMethod::Deletion);
     const MinimalCore q = minimize_core(by_qx, {}, MinimizeMethod::QuickXplain);
-    const std::vector<GroupRef> expected{{Part::SysTrans, 15}, {Part::SysGoals, 0}};
+    const std::vector<GuaranteeRef> expected{{Part::SysTrans, 15}, {Part::SysGoals, 0}};
     EXPECT_EQ(d.core, expected);
     EXPECT_EQ(q.core, expected);
     EXPECT_LT(q.realizability_checks, d.realizability_checks);
@@ -189,7 +189,7 @@ TEST(MinimalCores, PipelineCoresOnRandomSpecsPassBothChecks) {
         // unrealizable, so it contains a minimal core.
         Subset reported = 0;
         for (size_t g = 0; g < c.groups.size(); ++g) {
-            const GroupRef r = c.groups[g];
+            const GuaranteeRef r = c.groups[g];
             const auto& list = r.part == Part::SysGoals ? e.core.goals : e.core.safety;
             if (r.part == Part::SysInit || std::find(list.begin(), list.end(), r.index) != list.end())
                 reported |= Subset{1} << g;

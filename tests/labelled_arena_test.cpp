@@ -18,14 +18,14 @@ namespace {
 
 struct Family {
     Gr1Spec spec;
-    std::vector<GroupRef> groups;  // every guarantee conjunct of origin User, SysInit included
-    DroppableConjuncts droppable;  // the same, by part
+    std::vector<GuaranteeRef> groups;  // every guarantee conjunct of origin User, SysInit included
+    DroppableConjuncts droppable;      // the same, by part
 };
 
 Family family_of(Gr1Spec spec) {
     Family f{std::move(spec), {}, {}};
     f.groups = guarantee_groups(f.spec, InitSemantics::EnvAllSysExists);
-    for (const GroupRef& g : f.groups) {
+    for (const GuaranteeRef& g : f.groups) {
         auto& list = g.part == Part::SysTrans  ? f.droppable.sys_trans
                      : g.part == Part::SysInit ? f.droppable.sys_init
                                                : f.droppable.sys_goals;

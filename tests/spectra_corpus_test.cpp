@@ -183,7 +183,7 @@ TEST_P(SpectraSpec, UnrealizableHasVerifiedCoreInUserNames) {
     ASSERT_TRUE(e.explained) << row.file;
     EXPECT_TRUE(e.verified) << row.file;
     ASSERT_TRUE(e.minimal) << row.file;
-    for (const GroupRef& g : e.minimal->core) {
+    for (const GuaranteeRef& g : e.minimal->core) {
         const Provenance& p = spec->part(g.part)[g.index].provenance;
         EXPECT_EQ(p.origin, Origin::User) << row.file;
         EXPECT_GT(p.pos.line, 0u) << row.file;
