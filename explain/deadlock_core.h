@@ -33,7 +33,7 @@ void explain_deadlock_cases(const Gr1Spec& spec, const Counterstrategy& cs, cons
                             const std::optional<std::vector<uint32_t>>& within, const ExplainOptions& options,
                             Explanation& e);
 
-// Today's deadlock method (--unroll reactive or paper): the deadlocks of `cs` (a
+// The deadlock method of --unroll reactive or paper: the deadlocks of `cs` (a
 // counterstrategy of the safety game, whose every play ends in a deadlock). Fills
 // e.deadlocks, e.core.safety (the union), e.sat_calls.
 void explain_deadlocks(const Gr1Spec& spec, const Counterstrategy& cs, const ExplainOptions& options, Explanation& e);

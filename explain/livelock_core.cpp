@@ -25,14 +25,14 @@ uint32_t start_depth(const Gr1Spec& spec) {
     return d == kUnreachable ? static_cast<uint32_t>(spec.workspace->pieces.size()) : std::max(1U, d);
 }
 
-struct Trap {
+struct TrapComponent {
     uint32_t goal;
     std::vector<uint32_t> nodes;       // the component
     std::vector<uint32_t> with_exits;  // plus the deadlock nodes it can fall into
     Cycle walk;
 };
 
-std::vector<Trap> find_traps(const Counterstrategy& cs, std::optional<uint32_t> culprit) {
+std::vector<TrapComponent> find_traps(const Counterstrategy& cs, std::optional<uint32_t> culprit) {
     std::vector<uint32_t> goals = prevented_goals(cs);
     if (culprit) {
         goals.erase(std::remove(goals.begin(), goals.end(), *culprit), goals.end());
@@ -41,10 +41,10 @@ std::vector<Trap> find_traps(const Counterstrategy& cs, std::optional<uint32_t> 
     const NodeGraph g = counterstrategy_graph(cs);
     for (const uint32_t k : goals) {
         const PreventingCycles pc = preventing_cycles(cs, g, k);
-        std::vector<Trap> traps;
+        std::vector<TrapComponent> traps;
         for (const size_t t : pc.traps()) {
             const auto& c = pc.components[t];
-            Trap trap{k, c.nodes, c.nodes, c.walk};
+            TrapComponent trap{k, c.nodes, c.nodes, c.walk};
             trap.with_exits.insert(trap.with_exits.end(), c.deadlock_exits.begin(), c.deadlock_exits.end());
             std::sort(trap.with_exits.begin(), trap.with_exits.end());
             traps.push_back(std::move(trap));
@@ -55,10 +55,10 @@ std::vector<Trap> find_traps(const Counterstrategy& cs, std::optional<uint32_t> 
 }
 
 // The union of the MUS of every trap at depth d; false when some query was satisfiable.
-bool cores_at(const Gr1Spec& spec, const ExplainOptions& o, const Counterstrategy& cs, const std::vector<Trap>& traps,
-              uint32_t d, std::set<uint32_t>& safety, Explanation& e) {
+bool cores_at(const Gr1Spec& spec, const ExplainOptions& o, const Counterstrategy& cs,
+              const std::vector<TrapComponent>& traps, uint32_t d, std::set<uint32_t>& safety, Explanation& e) {
     for (size_t t = 0; t < traps.size(); ++t) {
-        const Trap& trap = traps[t];
+        const TrapComponent& trap = traps[t];
         encoder::Unrolling u =
             o.unroll == UnrollMethod::Reactive
                 ? encoder::unroll_reactive(spec, cs, {trap.with_exits, trap.nodes, trap.goal, d}).unrolling
@@ -78,7 +78,7 @@ bool cores_at(const Gr1Spec& spec, const ExplainOptions& o, const Counterstrateg
 bool explain_livelock(const Gr1Spec& spec, const ExplainOptions& options, Explanation& e) {
     const Counterstrategy& cs = *e.result.counterstrategy;
     const auto& diag = *e.result.diagnosis;
-    const std::vector<Trap> traps = find_traps(cs, diag.culprit_goal);
+    const std::vector<TrapComponent> traps = find_traps(cs, diag.culprit_goal);
     if (traps.empty()) {
         e.notes.push_back("the counterstrategy has no trap (a component of Q_k it never leaves)");
         return false;

@@ -84,7 +84,7 @@ std::string goal_words(const Gr1Spec& spec, uint32_t j) {
     return "goal '" + p.sentence + "'" + (p.pos.line > 0 ? " (line " + std::to_string(p.pos.line) + ")" : "");
 }
 
-void explain_vacuity(const Gr1Spec& spec, const Arena& a, InitSemantics init, Diagnosis& d,
+void diagnose_vacuity(const Gr1Spec& spec, const Arena& a, InitSemantics init, Diagnosis& d,
                       const ResourceBudget* budget) {
     if (a.num_init_groups() == 0) {
         d.vacuous = true;
@@ -129,7 +129,7 @@ void explain_vacuity(const Gr1Spec& spec, const Arena& a, InitSemantics init, Di
     }
 }
 
-void explain_failure(const Gr1Spec& spec, const Arena& a, InitSemantics init, Diagnosis& d,
+void diagnose_failure(const Gr1Spec& spec, const Arena& a, InitSemantics init, Diagnosis& d,
                       const ResourceBudget* budget) {
     GoalSets safety{{Bitset(a.num_edges(), true)}, {Bitset(a.num_edges(), true)}};
     d.failure = wins(a, safety, init, budget) ? Failure::Livelock : Failure::Deadlock;
@@ -180,10 +180,10 @@ Diagnosis diagnose(const Gr1Spec& spec, const Arena& arena, InitSemantics init, 
     Diagnosis d;
     d.realizable = realizable;
     if (realizable) {
-        explain_vacuity(spec, arena, init, d, budget);
+        diagnose_vacuity(spec, arena, init, d, budget);
         if (!d.vacuous) d.summary = "Realizable: a controller exists.";
     } else {
-        explain_failure(spec, arena, init, d, budget);
+        diagnose_failure(spec, arena, init, d, budget);
     }
     return d;
 }

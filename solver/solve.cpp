@@ -15,9 +15,6 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-// Does the set `w` (a superset of, or exactly, the winning region) satisfy the initial
-// condition under `init`?
-
 // The arena with the goals of what failed (SolveOptions::counterstrategy_for_failure).
 Arena arena_of_failure(const Arena& arena, const Diagnosis& d) {
     Arena a = arena;

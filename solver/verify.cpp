@@ -15,10 +15,10 @@
 namespace gr1x {
 namespace {
 
-// A failed check: the reason travels up as the function's result.
-using Failure = std::optional<std::string>;
+// Why a check rejects the machine (nullopt: accepted); the reason travels up as the result.
+using Rejection = std::optional<std::string>;
 
-VerifyResult result_of(const Failure& f) { return f ? VerifyResult{false, *f} : VerifyResult{}; }
+VerifyResult result_of(const Rejection& f) { return f ? VerifyResult{false, *f} : VerifyResult{}; }
 
 // The specification's formulas, ready to evaluate. Empty goal lists are one TRUE goal.
 struct Game {
@@ -107,7 +107,7 @@ std::string node_name(const Game& g, uint32_t id, const Valuation& state) {
 std::string text(const Game& g, const Formula& f) { return "'" + to_string(f, g.spec.variables) + "'"; }
 
 // A valuation has one value per variable, each inside its domain.
-Failure check_valuation(const Game& g, const Valuation& v, const std::vector<uint32_t>& vars,
+Rejection check_valuation(const Game& g, const Valuation& v, const std::vector<uint32_t>& vars,
                           const std::string& what) {
     if (v.size() != g.spec.variables.size())
         return what + " has " + std::to_string(v.size()) + " values for " + std::to_string(g.spec.variables.size()) +
@@ -120,7 +120,7 @@ Failure check_valuation(const Game& g, const Valuation& v, const std::vector<uin
     }
     return {};
 }
-Failure check_successor_ids(uint32_t id, const std::vector<uint32_t>& successors, size_t node_count) {
+Rejection check_successor_ids(uint32_t id, const std::vector<uint32_t>& successors, size_t node_count) {
     for (uint32_t v : successors)
         if (v >= node_count)
             return "node " + std::to_string(id) + " has successor " + std::to_string(v) + " but there are only " +
@@ -128,7 +128,7 @@ Failure check_successor_ids(uint32_t id, const std::vector<uint32_t>& successors
     return {};
 }
 
-Failure check_initial_ids(const std::vector<uint32_t>& initial, size_t node_count) {
+Rejection check_initial_ids(const std::vector<uint32_t>& initial, size_t node_count) {
     for (uint32_t v : initial)
         if (v >= node_count)
             return "initial node " + std::to_string(v) + " does not exist (there are " + std::to_string(node_count) +
@@ -296,7 +296,7 @@ std::vector<Valuation> initial_starts(const Game& g, const Valuation& x) {
 // ---------------------------------------------------------------------------------------
 // Controllers.
 
-Failure check_strategy_node(const Game& g, const Strategy& st, uint32_t id) {
+Rejection check_strategy_node(const Game& g, const Strategy& st, uint32_t id) {
     const StrategyNode& node = st.nodes[id];
     if (auto f = check_successor_ids(id, node.successors, st.nodes.size())) return f;
     if (node.goal >= g.sys_goals.size())
@@ -325,7 +325,7 @@ Failure check_strategy_node(const Game& g, const Strategy& st, uint32_t id) {
 
 // Each initial node satisfies both initial conditions; `all`: each state allowed by
 // both has exactly one initial node; otherwise each allowed input has exactly one.
-Failure check_strategy_initial(const Game& g, const Strategy& st, InitSemantics init) {
+Rejection check_strategy_initial(const Game& g, const Strategy& st, InitSemantics init) {
     if (auto f = check_initial_ids(st.initial, st.nodes.size())) return f;
     const bool all = init == InitSemantics::All;
     std::map<std::vector<int32_t>, uint32_t> covered;
@@ -352,7 +352,7 @@ Failure check_strategy_initial(const Game& g, const Strategy& st, InitSemantics 
 }
 
 // No reachable cycle satisfies every environment goal while missing system goal j.
-Failure check_strategy_fairness(const Game& g, const Strategy& st) {
+Rejection check_strategy_fairness(const Game& g, const Strategy& st) {
     const auto reachable = reachable_from(
         st.nodes.size(), st.initial, [&](uint32_t u) -> const auto& { return st.nodes[u].successors; });
     const auto edges = labelled_edges(g, st.nodes, reachable);
@@ -368,7 +368,7 @@ Failure check_strategy_fairness(const Game& g, const Strategy& st) {
     return {};
 }
 
-Failure check_strategy(const Game& g, const Strategy& st, InitSemantics init) {
+Rejection check_strategy(const Game& g, const Strategy& st, InitSemantics init) {
     const auto vars = all_vars(g);
     for (uint32_t id = 0; id < st.nodes.size(); ++id)
         if (auto f = check_valuation(g, st.nodes[id].state, vars, "the state of node " + std::to_string(id))) return f;
@@ -386,7 +386,7 @@ std::vector<Valuation> replies(const Game& g, const Valuation& state, const Valu
     return assignments(g.spec, g.sys_vars, input, [&](const Valuation& nxt) { return holds(g.sys_trans, state, nxt); });
 }
 
-Failure check_counter_successors(const Game& g, const Counterstrategy& cs, uint32_t id) {
+Rejection check_counter_successors(const Game& g, const Counterstrategy& cs, uint32_t id) {
     const CounterNode& node = cs.nodes[id];
     const std::string name = node_name(g, id, node.state);
     const auto legal = replies(g, node.state, node.input);
@@ -419,7 +419,7 @@ Failure check_counter_successors(const Game& g, const Counterstrategy& cs, uint3
     return {};
 }
 
-Failure check_counter_node(const Game& g, const Counterstrategy& cs, uint32_t id) {
+Rejection check_counter_node(const Game& g, const Counterstrategy& cs, uint32_t id) {
     const CounterNode& node = cs.nodes[id];
     const std::string name = node_name(g, id, node.state);
     if (auto f = check_successor_ids(id, node.successors, cs.nodes.size())) return f;
@@ -439,7 +439,7 @@ Failure check_counter_node(const Game& g, const Counterstrategy& cs, uint32_t id
 // allowed by the system's initial condition (none at all: no initial node, and x must
 // really leave the system no allowed start).
 // Empty initial list: the environment must win before the first move.
-Failure check_counter_no_initial(const Game& g, InitSemantics init) {
+Rejection check_counter_no_initial(const Game& g, InitSemantics init) {
     if (init == InitSemantics::All) return std::string("the counterstrategy has no initial node");
     for (const Valuation& x : initial_inputs(g))
         if (initial_starts(g, x).empty()) return {};
@@ -448,7 +448,7 @@ Failure check_counter_no_initial(const Game& g, InitSemantics init) {
         "initial state");
 }
 
-Failure check_counter_initial(const Game& g, const Counterstrategy& cs, InitSemantics init) {
+Rejection check_counter_initial(const Game& g, const Counterstrategy& cs, InitSemantics init) {
     if (auto f = check_initial_ids(cs.initial, cs.nodes.size())) return f;
     std::map<Valuation, uint32_t> states;
     for (uint32_t id : cs.initial) {
@@ -473,7 +473,7 @@ Failure check_counter_initial(const Game& g, const Counterstrategy& cs, InitSema
 
 // Every infinite path satisfies each environment goal infinitely often and misses some
 // system goal from some point on.
-Failure check_counter_fairness(const Game& g, const Counterstrategy& cs) {
+Rejection check_counter_fairness(const Game& g, const Counterstrategy& cs) {
     const auto reachable = reachable_from(
         cs.nodes.size(), cs.initial, [&](uint32_t u) -> const auto& { return cs.nodes[u].successors; });
     const auto edges = labelled_edges(g, cs.nodes, reachable);
@@ -490,7 +490,7 @@ Failure check_counter_fairness(const Game& g, const Counterstrategy& cs) {
     return {};
 }
 
-Failure check_counterstrategy(const Game& g, const Counterstrategy& cs, InitSemantics init) {
+Rejection check_counterstrategy(const Game& g, const Counterstrategy& cs, InitSemantics init) {
     const auto vars = all_vars(g);
     for (uint32_t id = 0; id < cs.nodes.size(); ++id)
         if (auto f = check_valuation(g, cs.nodes[id].state, vars, "the state of node " + std::to_string(id))) return f;

@@ -34,7 +34,7 @@ private:
     std::string hint_;
 };
 
-// A resource limit (--max-states, --max-memory) was reached. Exit code 3.
+// A resource limit (--max-states, --max-memory, --timeout) was reached. Exit code 3.
 class ResourceLimit : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
