@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "spec/load.h"
+#include "spec/text_file.h"
 
 namespace gr1x::cli {
 
@@ -177,9 +178,7 @@ void write_file(const std::string& path, const std::string& text) {
         std::cout << text;
         return;
     }
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    if (!out) throw SourceError(SourcePos{path, 0, 0}, "cannot write this file");
+    write_text_file(path, text);
 }
 
 void add_stats_option(CLI::App& cmd, CommonOptions& o) {

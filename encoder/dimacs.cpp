@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "spec/text_file.h"
+
 namespace gr1x::encoder {
 namespace {
 
@@ -63,10 +65,7 @@ std::string to_dimacs(const Cnf& cnf, const DimacsQuery& query) {
 }
 
 void write_dimacs(const std::string& path, const Cnf& cnf, const DimacsQuery& query) {
-    std::ofstream out(path, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot write DIMACS file " + path);
-    out << to_dimacs(cnf, query);
-    if (!out) throw std::runtime_error("cannot write DIMACS file " + path);
+    write_text_file(path, to_dimacs(cnf, query));
 }
 
 }  // namespace gr1x::encoder

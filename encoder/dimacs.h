@@ -23,7 +23,7 @@ struct DimacsQuery {
 };
 
 [[nodiscard]] std::string to_dimacs(const Cnf& cnf, const DimacsQuery& query = {});
-// Writes to_dimacs() to `path`; throws std::runtime_error when the file cannot be written.
+// Writes to_dimacs() to `path`; throws SourceError (the path and the reason) when it cannot.
 void write_dimacs(const std::string& path, const Cnf& cnf, const DimacsQuery& query = {});
 
 }  // namespace gr1x::encoder

@@ -16,10 +16,13 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// The caller's semantics and limits, for a verdict only (no machine, diagnosis or progress).
 SolveOptions oracle_options(const SolveOptions& o) {
     SolveOptions s;
+    s.init = o.init;
     s.max_states = o.max_states;
     s.max_memory_bytes = o.max_memory_bytes;
+    s.deadline = o.deadline;
     return s;
 }
 

@@ -1,5 +1,7 @@
 #include "spec/text_file.h"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -20,6 +22,26 @@ std::string read_text_file(const std::string& path, const SourcePos& pos) {
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
+}
+
+void write_text_file(const std::string& path, std::string_view text) {
+    errno = 0;
+    std::ofstream out(path, std::ios::binary);
+    if (out) out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    if (out) out.close();
+    if (!out) {
+        const std::string reason = errno != 0 ? std::strerror(errno) : "the write failed";
+        throw SourceError(SourcePos{path, 0, 0}, "cannot write '" + path + "': " + reason,
+                          "check that the folder exists and is writable");
+    }
+}
+
+void create_folder(const std::string& path) {
+    std::error_code ec;
+    std::filesystem::create_directories(path, ec);
+    if (ec || !std::filesystem::is_directory(path))
+        throw SourceError(SourcePos{path, 0, 0},
+                          "cannot create the folder '" + path + "': " + (ec ? ec.message() : "a file has that name"));
 }
 
 std::string join(const std::vector<std::string>& items, std::string_view sep) {

@@ -14,6 +14,14 @@ namespace gr1x {
 // files (or links to them) are read, so a device such as /dev/zero is refused, not read forever.
 [[nodiscard]] std::string read_text_file(const std::string& path, const SourcePos& pos);
 
+// Writes `text` to `path`, replacing it; throws SourceError naming the path and the reason
+// ("cannot write 'out/x.json': No such file or directory") when it cannot: the user's mistake.
+void write_text_file(const std::string& path, std::string_view text);
+
+// Creates the folder `path` (and its parents) unless it exists; SourceError with the reason
+// when it cannot.
+void create_folder(const std::string& path);
+
 // `items` with `sep` between each two: join({"a", "b"}, ", ") is "a, b".
 [[nodiscard]] std::string join(const std::vector<std::string>& items, std::string_view sep);
 

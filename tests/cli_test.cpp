@@ -297,6 +297,47 @@ TEST(Cli, AHugeTokenIsNotEchoedWhole) {
     EXPECT_LT(r.output.size(), 2000u) << r.output.substr(0, 2000);
 }
 
+// An LTLMoP sensor named X, an action F and a custom W (names the LTLMoP reader accepts,
+// operators in structuredslugs) are exported renamed (export exited 4 on them), and the
+// exports read back give the patrol's verdict (realizable, argued in the example's comment).
+TEST(Cli, LtlmopNamesThatAreTemporalOperatorsAreExportedRenamed) {
+    const std::filesystem::path dir = temp("gr1x_cli_xfw");
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(example("hallway.regions"), dir / "hallway.regions",
+                               std::filesystem::copy_options::overwrite_existing);
+    std::string text = test::read_text(example("hallway_patrol.spec"));
+    for (const auto& [from, to] : {std::pair{"crowd", "X"}, {"horn", "F"}, {"parcel", "W"}})
+        text = std::regex_replace(text, std::regex(std::string("\\b") + from + "\\b"), to);
+    const std::string spec = (dir / "xfw.spec").string();
+    std::ofstream(spec) << text;
+    ASSERT_EQ(gr1x("check -q " + spec).exit_code, 10);
+    for (const std::string to : {"structuredslugs", "slugsin"}) {
+        const std::string out = (dir / ("xfw." + to)).string();
+        const auto r = gr1x("export " + spec + " --to " + to + " -o " + out);
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        EXPECT_EQ(gr1x("check -q " + out).exit_code, 10) << to;
+    }
+    EXPECT_NE(test::read_text((dir / "xfw.structuredslugs").string()).find("# renamed: 'X' is written as"),
+              std::string::npos);
+}
+
+// An output the program cannot write is the user's mistake (exit 2) with the path and the
+// reason, not an internal error (exit 4): /dev/null is no folder, so nothing goes inside it.
+TEST(Cli, AnUnwritableOutputIsAnInputErrorWithThePathAndTheReason) {
+    const std::string livelock = example("hallway_livelock.spec");
+    const std::string patrol = example("hallway_patrol.spec");
+    for (const std::string& args :
+         {"explain -q " + livelock + " --dump-cnf /dev/null/cnf", "explain -q " + livelock + " --html /dev/null/r.html",
+          "synth -q " + patrol + " -o /dev/null/c.json", "counterstrategy -q " + livelock + " -o /dev/null/cs.aut",
+          "export " + livelock + " --to slugsin -o /dev/null/x.slugsin"}) {
+        const auto r = gr1x(args);
+        EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+        EXPECT_NE(r.output.find("/dev/null/"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("Not a directory"), std::string::npos) << r.output;
+        EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+    }
+}
+
 TEST(Cli, ResourceLimitExitCode3) {
     const auto r = gr1x("check -q --max-states 2 " + example("hallway_livelock.spec"));
     EXPECT_EQ(r.exit_code, 3);

@@ -10,6 +10,7 @@
 #include "explain/explanation.h"
 #include "explain/report.h"
 #include "spec/load.h"
+#include "spec/slugs/structured_reader.h"
 #include "tests/support/paths.h"
 
 namespace gr1x {
@@ -29,6 +30,23 @@ std::set<uint32_t> core_lines(const Gr1Spec& spec, const CoreSet& core) {
     for (const auto& m : marked_lines(spec, core))
         if (m.role == LineRole::Core || m.role == LineRole::Goal) lines.insert(m.line);
     return lines;
+}
+
+// Under `all` the robot must also win from y=1, where y holds forever and goal !y is never
+// met; under env-all-sys-exists it starts with y=0 and wins. The semantics a library caller
+// passes (SolveOptions::init) must be the one the core is checked under, not the spec's.
+TEST(CoreCheck, UsesTheCallersInitialSemantics) {
+    Gr1Spec spec = slugs::parse_structuredslugs("[INPUT]\ne\n[OUTPUT]\ny\n[SYS_TRANS]\ny -> y'\n[SYS_LIVENESS]\n!y\n",
+                                                "init.structuredslugs");
+    spec.init = InitSemantics::All;
+    const CoreSet core{{0}, {0}, {}};
+    SolveOptions all, exists;
+    all.init = InitSemantics::All;
+    exists.init = InitSemantics::EnvAllSysExists;
+    EXPECT_TRUE(core_is_unrealizable(spec, core, all));
+    EXPECT_FALSE(core_is_unrealizable(spec, core, exists));
+    spec.init = InitSemantics::EnvAllSysExists;
+    EXPECT_TRUE(core_is_unrealizable(spec, core, all));
 }
 
 class ExplainCores : public ::testing::TestWithParam<CoreRow> {};
