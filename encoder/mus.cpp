@@ -184,28 +184,47 @@ private:
     }
     [[nodiscard]] bool relevant(const Clause& c) const { return c.group == kHard || in_work_[c.group]; }
 
+    // One step of model rotation: group g, the clauses of g the model falsifies, the next
+    // literal of the first of them to try, and the variable flipped to get here (0: none).
+    struct RotationStep {
+        GroupId group;
+        std::vector<uint32_t> broken;
+        size_t next_lit = 0;
+        Var flipped = 0;
+    };
+
     // Recursive model rotation: from a model falsifying only group g, flip one variable
-    // that satisfies g; when that falsifies exactly one other working group, it is necessary too.
+    // that satisfies g; when that falsifies exactly one other working group, it is necessary
+    // too. Depth first on one model, each flip undone on the way back: the memory is one
+    // model and the path (at most one step per group), not a model per step.
     void rotate(GroupId first) {
-        std::vector<std::pair<GroupId, std::vector<char>>> stack{{first, model_}};
-        while (!stack.empty()) {
-            auto [g, m] = std::move(stack.back());
-            stack.pop_back();
-            std::vector<uint32_t> broken;
-            for (const uint32_t c : group_clauses_[g])
-                if (falsified(m, cnf_.clauses()[c])) broken.push_back(c);
-            if (broken.empty()) continue;
-            for (const Lit l : cnf_.clauses()[broken.front()].lits) {
-                const auto next = flip_result(m, l, broken);
-                if (!next) continue;
-                critical_[*next] = 1;
-                ++result_.rotated;
-                std::vector<char> m2 = m;
-                char& flipped = m2[static_cast<size_t>(var_of(l))];
-                flipped = flipped != 0 ? 0 : 1;
-                stack.emplace_back(*next, std::move(m2));
+        std::vector<char> m = model_;
+        auto flip = [&](Var v) { m[static_cast<size_t>(v)] = m[static_cast<size_t>(v)] != 0 ? 0 : 1; };
+        std::vector<RotationStep> path;
+        path.push_back({first, broken_clauses(m, first)});
+        while (!path.empty()) {
+            RotationStep& step = path.back();
+            const std::vector<Lit>* lits = step.broken.empty() ? nullptr : &cnf_.clauses()[step.broken.front()].lits;
+            if (lits == nullptr || step.next_lit >= lits->size()) {
+                if (step.flipped != 0) flip(step.flipped);
+                path.pop_back();
+                continue;
             }
+            const Lit l = (*lits)[step.next_lit++];
+            const auto next = flip_result(m, l, step.broken);
+            if (!next) continue;
+            critical_[*next] = 1;
+            ++result_.rotated;
+            flip(var_of(l));
+            path.push_back({*next, broken_clauses(m, *next), 0, var_of(l)});
         }
+    }
+
+    [[nodiscard]] std::vector<uint32_t> broken_clauses(const std::vector<char>& m, GroupId g) const {
+        std::vector<uint32_t> broken;
+        for (const uint32_t c : group_clauses_[g])
+            if (falsified(m, cnf_.clauses()[c])) broken.push_back(c);
+        return broken;
     }
 
     // The one working group, not yet known necessary, that flipping var(l) breaks, if the

@@ -111,6 +111,38 @@ TEST(Limits, AMemoryLimitHoldsWhileTheEdgesAreListed) {
     }
 }
 
+// The slugsin export of cinderella_stepmother_n5c2_7_by_4 ran past 20 s under
+// --max-states 200000: it has fewer states (73,310) but about 40 M edges. The time and
+// memory limits hold inside that work.
+TEST(Limits, TheCinderellaSlugsinExportStopsAtTheTimeAndMemoryLimits) {
+    GR1X_REQUIRE_SHARED();
+    const std::string slugsin = write_temp("cinderella.slugsin", "");
+    const std::string source = test::shared_path("benchmarks/slugs/cinderella_stepmother_n5c2_7_by_4.structuredslugs");
+    ASSERT_EQ(gr1x("export " + source + " --to slugsin -o " + slugsin).result.exit_code, 0);
+    const Outcome timed = gr1x("check -q --max-states 200000 --timeout 1 " + slugsin);
+    EXPECT_EQ(timed.result.exit_code, 3) << timed.result.output;
+    EXPECT_NE(timed.result.output.find("--timeout 1 s reached while building the arena"), std::string::npos)
+        << timed.result.output;
+    const Outcome memory = gr1x("check -q --max-states 200000 --max-memory 48M " + slugsin);
+    EXPECT_EQ(memory.result.exit_code, 3) << memory.result.output;
+    EXPECT_NE(memory.result.output.find("beyond --max-memory 48 MiB"), std::string::npos) << memory.result.output;
+}
+
+// A counter with 20 goals along it: a small arena (4,000 states, 4 moves each) and a
+// controller of about 40,000 nodes (a state and the goal it pursues). A limit above the
+// arena and below the controller stops the controller as it grows (exit 3), not after.
+TEST(Limits, ATinyMemoryLimitStopsTheControllerAsItGrows) {
+    std::string text = "[INPUT]\ne\n[OUTPUT]\nc:0...1999\n[SYS_TRANS]\nc' = c + 1 | c' = 0\n[SYS_LIVENESS]\n";
+    for (int k = 0; k < 20; ++k) text += "c = " + std::to_string(100 * k) + "\n";
+    const std::string spec = write_temp("counter.structuredslugs", text);
+    const std::string out = write_temp("counter.json", "");
+    EXPECT_EQ(gr1x("synth -q " + spec + " -o " + out).result.exit_code, 10);
+    const Outcome r = gr1x("synth -q --max-memory 4M " + spec + " -o " + out);
+    EXPECT_EQ(r.result.exit_code, 3) << r.result.output;
+    EXPECT_NE(r.result.output.find("beyond --max-memory 4 MiB"), std::string::npos) << r.result.output;
+    EXPECT_NE(r.result.output.find("while building the controller, after"), std::string::npos) << r.result.output;
+}
+
 // x:2147483647...2147483647 overflowed the move search (UBSan; then unbounded memory).
 TEST(Limits, AnIntegerAtInt32MaxIsSolved) {
     const std::string structured =
