@@ -200,7 +200,7 @@ TEST(MinimalCores, PipelineCoresOnRandomSpecsPassBothChecks) {
 }
 
 // The groups of a CoreSet: its safeties, goals and (under env-all-sys-exists) initial lines.
-std::vector<bool> groups_of(const std::vector<GroupRef>& groups, const CoreSet& core) {
+std::vector<bool> groups_of(const std::vector<GuaranteeRef>& groups, const CoreSet& core) {
     std::vector<bool> keep(groups.size(), false);
     for (size_t g = 0; g < groups.size(); ++g) {
         const auto& list = groups[g].part == Part::SysGoals  ? core.goals
@@ -211,7 +211,7 @@ std::vector<bool> groups_of(const std::vector<GroupRef>& groups, const CoreSet& 
     return keep;
 }
 
-bool reference_realizable(const Gr1Spec& spec, const std::vector<GroupRef>& groups, const std::vector<bool>& keep) {
+bool reference_realizable(const Gr1Spec& spec, const std::vector<GuaranteeRef>& groups, const std::vector<bool>& keep) {
     return test::reference_solve(restrict_guarantees(spec, groups, keep)).realizable(spec.init);
 }
 

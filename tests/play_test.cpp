@@ -2,9 +2,6 @@
 // and the shared ones. Every claim is checked independently: legal moves against the
 // specification's own safety formulas evaluated here by brute force, sentence lines against
 // the text of the .spec file, the deadlock's colliding sentences by brute force over replies.
-#include "explain/play_engine.h"
-#include "explain/play_text.h"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -14,6 +11,8 @@
 #include <set>
 #include <sstream>
 
+#include "explain/play_engine.h"
+#include "explain/play_text.h"
 #include "spec/load.h"
 #include "tests/support/paths.h"
 
