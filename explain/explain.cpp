@@ -16,10 +16,13 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// The caller's semantics and limits, for a verdict only (no machine, diagnosis or progress).
 SolveOptions oracle_options(const SolveOptions& o) {
     SolveOptions s;
+    s.init = o.init;
     s.max_states = o.max_states;
     s.max_memory_bytes = o.max_memory_bytes;
+    s.deadline = o.deadline;
     return s;
 }
 
@@ -112,13 +115,16 @@ bool core_is_unrealizable(const Gr1Spec& spec, const CoreSet& core, const SolveO
     return !solve(restrict_guarantees(spec, groups, keep_vector(groups, core)), oracle_options(options)).realizable;
 }
 
+SolveResult solve_for_explanation(const Gr1Spec& spec, SolveOptions options) {
+    options.counterstrategy = true;
+    options.diagnose = true;
+    options.counterstrategy_for_failure = true;
+    return solve(spec, options);
+}
+
 Explanation explain(const Gr1Spec& spec, const ExplainOptions& options) {
     Explanation e;
-    SolveOptions so = options.solve;
-    so.counterstrategy = true;
-    so.diagnose = true;
-    so.counterstrategy_for_failure = true;
-    e.result = solve(spec, so);
+    e.result = solve_for_explanation(spec, options.solve);
     if (e.result.realizable) return e;
     const InitSemantics init = options.solve.init.value_or(spec.init);
     if (options.coarse) e.coarse = coarse_core(spec, *e.result.diagnosis);

@@ -9,9 +9,11 @@
 #include "explain/html_parts.h"
 #include "explain/html_script.h"
 #include "explain/report.h"
+#include "explain/sentence_words.h"
 #include "graph/preventing_cycles.h"
 #include "graph/strategy_graph.h"
 #include "solver/export/strategy_export.h"
+#include "spec/text_file.h"
 
 namespace gr1x {
 
@@ -43,11 +45,6 @@ std::optional<uint32_t> piece_of(const Gr1Spec& spec, const Valuation& state) {
 }
 
 // "from kitchen" for a topology conjunct (its piece in the user's words).
-std::string from_text(const Gr1Spec& spec, const Provenance& p) {
-    const int32_t k = spec.workspace ? spec.workspace->find(p.region) : -1;
-    return "from " + (k < 0 ? p.region : spec.workspace->describe(static_cast<uint32_t>(k)));
-}
-
 TrapStep step_of(const Gr1Spec& spec, const Valuation& state, const Valuation& input, std::optional<uint32_t> node) {
     TrapStep s;
     s.node = node;
@@ -67,20 +64,17 @@ std::vector<std::string> constraint_texts(const Gr1Spec& spec, const std::vector
     std::vector<std::string> out;
     for (const uint32_t k : safety) {
         const Provenance& p = spec.part(Part::SysTrans).at(k).provenance;
-        std::string text = p.origin == Origin::User ? "line " + std::to_string(p.pos.line) + ": " + p.sentence
-                           : p.origin == Origin::Topology
-                               ? "the map: " + from_text(spec, p) + " the robot can only stay or move to a neighbour"
-                               : "generated: " + p.sentence;
+        std::string text = p.origin == Origin::User       ? "line " + std::to_string(p.pos.line) + ": " + p.sentence
+                           : p.origin == Origin::Topology ? "the map: " + topology_words(spec, p.region)
+                                                          : "generated: " + p.sentence;
         if (std::find(out.begin(), out.end(), text) == out.end()) out.push_back(std::move(text));
     }
     return out;
 }
 
+// join(), or `none` for no item.
 std::string joined(const std::vector<std::string>& xs, const std::string& sep, const std::string& none) {
-    if (xs.empty()) return none;
-    std::string s;
-    for (const auto& x : xs) s += (s.empty() ? "" : sep) + x;
-    return s;
+    return xs.empty() ? none : join(xs, sep);
 }
 
 std::optional<uint32_t> deadlock_node(const Counterstrategy* cs, const DeadlockCase& d) {

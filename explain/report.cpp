@@ -7,6 +7,7 @@
 
 #include "explain/core_check.h"
 #include "explain/repair_report.h"
+#include "explain/sentence_words.h"
 #include "solver/export/strategy_export.h"
 #include "spec/text_file.h"
 
@@ -71,9 +72,9 @@ std::string lines_text(const std::vector<uint32_t>& lines) {
 
 // "lines 12, 30" for the guarantees of a core, with their names when they have some (Spectra's
 // asm/gar names): "lines 12 (initialState), 30".
-std::string groups_text(const Gr1Spec& spec, const std::vector<GroupRef>& groups) {
+std::string groups_text(const Gr1Spec& spec, const std::vector<GuaranteeRef>& groups) {
     std::map<uint32_t, std::vector<std::string>> lines;
-    for (const GroupRef& g : groups) {
+    for (const GuaranteeRef& g : groups) {
         const Provenance& p = spec.part(g.part)[g.index].provenance;
         if (p.pos.line == 0) continue;
         auto& names = lines[p.pos.line];
@@ -212,11 +213,8 @@ std::vector<std::string> witness(const Gr1Spec& spec, const Explanation& e) {
         out.push_back("The environment keeps the robot" + goal + ": the robot stays " + places +
                       ", while the environment " + inputs + ".");
     }
-    for (const auto& r : topology_regions(spec, e.core)) {
-        if (!spec.workspace) break;
-        const int32_t idx = spec.workspace->find(r);
-        if (idx < 0) continue;
-        std::string moves = spec.workspace->moves_text(static_cast<uint32_t>(idx));
+    for (const std::string& r : topology_regions(spec, e.core)) {
+        std::string moves = topology_words(spec, r);
         moves[0] = 'F';
         out.push_back(moves + " (the map).");
     }
@@ -267,6 +265,10 @@ std::string text_report(const Gr1Spec& spec, const Explanation& e, bool colour, 
     return out.str() + fixes_text(fixes);
 }
 
+nlohmann::json failure_kind_json(Failure f) {
+    return f == Failure::None ? nlohmann::json(nullptr) : nlohmann::json(std::string(failure_name(f)));
+}
+
 nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e, const RepairSearch* fixes) {
     const Diagnosis& d = *e.result.diagnosis;
     auto sentences = [&](const CoreSet& c) {
@@ -279,8 +281,7 @@ nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e, const Repa
     nlohmann::json j{{"verdict", e.result.realizable ? "realizable" : "unrealizable"},
                      {"unsatisfiable", d.unsatisfiable},
                      {"vacuous", d.vacuous},
-                     {"kind", d.failure == Failure::None ? nlohmann::json(nullptr)
-                                                         : nlohmann::json(std::string(failure_name(d.failure)))},
+                     {"kind", failure_kind_json(d.failure)},
                      {"summary", d.summary},
                      {"findings", d.findings}};
     j["goal"] = nullptr;
@@ -311,9 +312,9 @@ nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e, const Repa
         }
     }
     // A core given as guarantee groups: every group (initial conditions too), with its name when it has one.
-    auto group_sentences = [&](const std::vector<GroupRef>& core) {
+    auto group_sentences = [&](const std::vector<GuaranteeRef>& core) {
         nlohmann::json list = nlohmann::json::array();
-        for (const GroupRef& g : core) {
+        for (const GuaranteeRef& g : core) {
             const auto& p = spec.part(g.part)[g.index].provenance;
             list.push_back({{"line", p.pos.line}, {"text", p.sentence}, {"part", part_name(g.part)}});
             if (!p.name.empty()) list.back()["name"] = p.name;

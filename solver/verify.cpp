@@ -1,8 +1,8 @@
 // Independent checkers for controllers and counterstrategies.
 //
 // Nothing here shares code with the solver: every move is found by brute force over the
-// variables' domains and every condition is evaluated with gr1x::evaluate on full
-// valuations. Fairness is checked on the strongly connected components (iterative Tarjan)
+// variables' domains and every condition is evaluated with gr1x::holds (spec/formula.h) on
+// full valuations. Fairness is checked on the strongly connected components (iterative Tarjan)
 // of the graph reachable from the initial nodes.
 #include "solver/verify.h"
 
@@ -15,10 +15,10 @@
 namespace gr1x {
 namespace {
 
-// A failed check: the reason travels up as the function's result.
-using Failure = std::optional<std::string>;
+// Why a check rejects the machine (nullopt: accepted); the reason travels up as the result.
+using Rejection = std::optional<std::string>;
 
-VerifyResult result_of(const Failure& f) { return f ? VerifyResult{false, *f} : VerifyResult{}; }
+VerifyResult result_of(const Rejection& f) { return f ? VerifyResult{false, *f} : VerifyResult{}; }
 
 // The specification's formulas, ready to evaluate. Empty goal lists are one TRUE goal.
 struct Game {
@@ -43,17 +43,11 @@ Game make_game(const Gr1Spec& spec) {
            spec.conjunction(Part::SysTrans),
            goals_of(spec, Part::EnvGoals),
            goals_of(spec, Part::SysGoals),
-           {},
-           {}};
-    for (uint32_t v = 0; v < spec.variables.size(); ++v)
-        (spec.variables[v].player == Player::Env ? g.env_vars : g.sys_vars).push_back(v);
+           variables_of(spec.variables, Player::Env),
+           variables_of(spec.variables, Player::Sys)};
     return g;
 }
 
-// f with the current state `cur` and the next state `nxt`.
-bool holds(const Formula& f, const Valuation& cur, const Valuation& nxt) {
-    return evaluate(f, [&](VarRef r) { return r.next ? nxt[r.var] : cur[r.var]; });
-}
 bool holds_now(const Formula& f, const Valuation& cur) { return holds(f, cur, cur); }
 
 // Odometer over the domains of `vars` inside a full valuation: first_assignment sets each
@@ -113,7 +107,8 @@ std::string node_name(const Game& g, uint32_t id, const Valuation& state) {
 std::string text(const Game& g, const Formula& f) { return "'" + to_string(f, g.spec.variables) + "'"; }
 
 // A valuation has one value per variable, each inside its domain.
-Failure check_valuation(const Game& g, const Valuation& v, const std::vector<uint32_t>& vars, const std::string& what) {
+Rejection check_valuation(const Game& g, const Valuation& v, const std::vector<uint32_t>& vars,
+                          const std::string& what) {
     if (v.size() != g.spec.variables.size())
         return what + " has " + std::to_string(v.size()) + " values for " + std::to_string(g.spec.variables.size()) +
                " variables";
@@ -125,7 +120,7 @@ Failure check_valuation(const Game& g, const Valuation& v, const std::vector<uin
     }
     return {};
 }
-Failure check_successor_ids(uint32_t id, const std::vector<uint32_t>& successors, size_t node_count) {
+Rejection check_successor_ids(uint32_t id, const std::vector<uint32_t>& successors, size_t node_count) {
     for (uint32_t v : successors)
         if (v >= node_count)
             return "node " + std::to_string(id) + " has successor " + std::to_string(v) + " but there are only " +
@@ -133,7 +128,7 @@ Failure check_successor_ids(uint32_t id, const std::vector<uint32_t>& successors
     return {};
 }
 
-Failure check_initial_ids(const std::vector<uint32_t>& initial, size_t node_count) {
+Rejection check_initial_ids(const std::vector<uint32_t>& initial, size_t node_count) {
     for (uint32_t v : initial)
         if (v >= node_count)
             return "initial node " + std::to_string(v) + " does not exist (there are " + std::to_string(node_count) +
@@ -177,7 +172,8 @@ std::vector<std::vector<uint32_t>> adjacency(size_t n, const std::vector<Edge>& 
     return adj;
 }
 
-// Tarjan's algorithm without recursion: the component index of every node.
+// Tarjan's algorithm without recursion: the component index of every node. The checker's
+// own copy, on purpose (the solver's diagnosis has solver/state_components.h).
 class Tarjan {
 public:
     explicit Tarjan(const std::vector<std::vector<uint32_t>>& adj)
@@ -300,7 +296,7 @@ std::vector<Valuation> initial_starts(const Game& g, const Valuation& x) {
 // ---------------------------------------------------------------------------------------
 // Controllers.
 
-Failure check_strategy_node(const Game& g, const Strategy& st, uint32_t id) {
+Rejection check_strategy_node(const Game& g, const Strategy& st, uint32_t id) {
     const StrategyNode& node = st.nodes[id];
     if (auto f = check_successor_ids(id, node.successors, st.nodes.size())) return f;
     if (node.goal >= g.sys_goals.size())
@@ -329,7 +325,7 @@ Failure check_strategy_node(const Game& g, const Strategy& st, uint32_t id) {
 
 // Each initial node satisfies both initial conditions; `all`: each state allowed by
 // both has exactly one initial node; otherwise each allowed input has exactly one.
-Failure check_strategy_initial(const Game& g, const Strategy& st, InitSemantics init) {
+Rejection check_strategy_initial(const Game& g, const Strategy& st, InitSemantics init) {
     if (auto f = check_initial_ids(st.initial, st.nodes.size())) return f;
     const bool all = init == InitSemantics::All;
     std::map<std::vector<int32_t>, uint32_t> covered;
@@ -356,7 +352,7 @@ Failure check_strategy_initial(const Game& g, const Strategy& st, InitSemantics 
 }
 
 // No reachable cycle satisfies every environment goal while missing system goal j.
-Failure check_strategy_fairness(const Game& g, const Strategy& st) {
+Rejection check_strategy_fairness(const Game& g, const Strategy& st) {
     const auto reachable = reachable_from(
         st.nodes.size(), st.initial, [&](uint32_t u) -> const auto& { return st.nodes[u].successors; });
     const auto edges = labelled_edges(g, st.nodes, reachable);
@@ -372,7 +368,7 @@ Failure check_strategy_fairness(const Game& g, const Strategy& st) {
     return {};
 }
 
-Failure check_strategy(const Game& g, const Strategy& st, InitSemantics init) {
+Rejection check_strategy(const Game& g, const Strategy& st, InitSemantics init) {
     const auto vars = all_vars(g);
     for (uint32_t id = 0; id < st.nodes.size(); ++id)
         if (auto f = check_valuation(g, st.nodes[id].state, vars, "the state of node " + std::to_string(id))) return f;
@@ -390,7 +386,7 @@ std::vector<Valuation> replies(const Game& g, const Valuation& state, const Valu
     return assignments(g.spec, g.sys_vars, input, [&](const Valuation& nxt) { return holds(g.sys_trans, state, nxt); });
 }
 
-Failure check_counter_successors(const Game& g, const Counterstrategy& cs, uint32_t id) {
+Rejection check_counter_successors(const Game& g, const Counterstrategy& cs, uint32_t id) {
     const CounterNode& node = cs.nodes[id];
     const std::string name = node_name(g, id, node.state);
     const auto legal = replies(g, node.state, node.input);
@@ -423,7 +419,7 @@ Failure check_counter_successors(const Game& g, const Counterstrategy& cs, uint3
     return {};
 }
 
-Failure check_counter_node(const Game& g, const Counterstrategy& cs, uint32_t id) {
+Rejection check_counter_node(const Game& g, const Counterstrategy& cs, uint32_t id) {
     const CounterNode& node = cs.nodes[id];
     const std::string name = node_name(g, id, node.state);
     if (auto f = check_successor_ids(id, node.successors, cs.nodes.size())) return f;
@@ -443,7 +439,7 @@ Failure check_counter_node(const Game& g, const Counterstrategy& cs, uint32_t id
 // allowed by the system's initial condition (none at all: no initial node, and x must
 // really leave the system no allowed start).
 // Empty initial list: the environment must win before the first move.
-Failure check_counter_no_initial(const Game& g, InitSemantics init) {
+Rejection check_counter_no_initial(const Game& g, InitSemantics init) {
     if (init == InitSemantics::All) return std::string("the counterstrategy has no initial node");
     for (const Valuation& x : initial_inputs(g))
         if (initial_starts(g, x).empty()) return {};
@@ -452,7 +448,7 @@ Failure check_counter_no_initial(const Game& g, InitSemantics init) {
         "initial state");
 }
 
-Failure check_counter_initial(const Game& g, const Counterstrategy& cs, InitSemantics init) {
+Rejection check_counter_initial(const Game& g, const Counterstrategy& cs, InitSemantics init) {
     if (auto f = check_initial_ids(cs.initial, cs.nodes.size())) return f;
     std::map<Valuation, uint32_t> states;
     for (uint32_t id : cs.initial) {
@@ -477,7 +473,7 @@ Failure check_counter_initial(const Game& g, const Counterstrategy& cs, InitSema
 
 // Every infinite path satisfies each environment goal infinitely often and misses some
 // system goal from some point on.
-Failure check_counter_fairness(const Game& g, const Counterstrategy& cs) {
+Rejection check_counter_fairness(const Game& g, const Counterstrategy& cs) {
     const auto reachable = reachable_from(
         cs.nodes.size(), cs.initial, [&](uint32_t u) -> const auto& { return cs.nodes[u].successors; });
     const auto edges = labelled_edges(g, cs.nodes, reachable);
@@ -494,7 +490,7 @@ Failure check_counter_fairness(const Game& g, const Counterstrategy& cs) {
     return {};
 }
 
-Failure check_counterstrategy(const Game& g, const Counterstrategy& cs, InitSemantics init) {
+Rejection check_counterstrategy(const Game& g, const Counterstrategy& cs, InitSemantics init) {
     const auto vars = all_vars(g);
     for (uint32_t id = 0; id < cs.nodes.size(); ++id)
         if (auto f = check_valuation(g, cs.nodes[id].state, vars, "the state of node " + std::to_string(id))) return f;

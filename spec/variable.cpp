@@ -1,5 +1,7 @@
 #include "spec/variable.h"
 
+#include <bit>
+
 namespace gr1x {
 
 std::optional<int32_t> Variable::value_of(std::string_view label) const {
@@ -42,6 +44,18 @@ Variable Variable::enumeration(std::string name, Player player, std::vector<std:
     v.hi = static_cast<int32_t>(labels.size()) - 1;
     v.labels = std::move(labels);
     return v;
+}
+
+std::vector<uint32_t> variables_of(const std::vector<Variable>& vars, Player player) {
+    std::vector<uint32_t> out;
+    for (uint32_t i = 0; i < vars.size(); ++i)
+        if (vars[i].player == player) out.push_back(i);
+    return out;
+}
+
+uint32_t domain_bits(int64_t lo, int64_t hi) {
+    const auto span = static_cast<uint64_t>(hi - lo);
+    return hi <= lo ? 0 : static_cast<uint32_t>(std::bit_width(span));
 }
 
 }  // namespace gr1x
