@@ -233,7 +233,8 @@ void print_stats(std::ostream& out, const RunStats& s) {
                    " edges, " + with_commas(v.arena_bytes) + " bytes" +
                    (v.dropped_variables > 0 ? " (" + std::to_string(v.dropped_variables) +
                                                   " variables read only primed left out of the state)"
-                                            : ""));
+                                            : "") +
+                   (v.lost_states_pruned ? " (replies into states lost by a current-state guarantee left out)" : ""));
     stats_line(out, "fixpoint", v.fixpoint_seconds,
                std::to_string(v.fixpoint_iterations) + " iterations, " + with_commas(v.attractor_passes) +
                    " attractor passes");

@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "solver/lost_states.h"
 #include "solver/move_product.h"
 #include "solver/state_table.h"
 #include "spec/invariant.h"
@@ -89,13 +90,32 @@ void split_conjuncts(const Formula& f, std::vector<Formula>& out) {
     }
 }
 
-std::vector<CompiledFormula> compile(const Gr1Spec& spec, Part p) {
-    std::vector<Formula> pieces;
-    for (const auto& c : spec.part(p)) split_conjuncts(c.formula, pieces);
-    std::vector<CompiledFormula> out;
-    const auto n = static_cast<uint32_t>(spec.variables.size());
-    for (const auto& f : pieces) out.emplace_back(f, n);
+std::vector<Formula> pieces(const Gr1Spec& spec, Part p) {
+    std::vector<Formula> out;
+    for (const auto& c : spec.part(p)) split_conjuncts(c.formula, out);
     return out;
+}
+
+std::vector<CompiledFormula> compile(const std::vector<Formula>& fs, uint32_t num_vars) {
+    std::vector<CompiledFormula> out;
+    for (const auto& f : fs) out.emplace_back(f, num_vars);
+    return out;
+}
+
+std::vector<CompiledFormula> compile(const Gr1Spec& spec, Part p) {
+    return compile(pieces(spec, p), static_cast<uint32_t>(spec.variables.size()));
+}
+
+std::vector<Formula> primed(const std::vector<Formula>& fs) {
+    std::vector<Formula> out;
+    for (const auto& f : fs) out.push_back(f.primed());
+    return out;
+}
+
+template <class T>
+std::vector<T> concat(std::vector<T> a, const std::vector<T>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
 }
 
 std::vector<SlotDomain> slot_domains(const Gr1Spec& spec) {
@@ -149,8 +169,15 @@ public:
         for (const uint32_t v : states_.numbered())
             (spec.variables[v].player == Player::Env ? env_numbered_ : sys_numbered_).push_back(v);
         collapse_unread(spec);
-        env_moves_ = MoveProduct(shifted(a_.env_vars, n_), compile(spec, Part::EnvTrans), move_domains_);
-        sys_moves_ = MoveProduct(shifted(a_.sys_vars, n_), compile(spec, Part::SysTrans), move_domains_);
+        const auto env_trans = pieces(spec, Part::EnvTrans);
+        const auto sys_trans = pieces(spec, Part::SysTrans);
+        if (options.prune_lost_states) lost_ = lost_states(env_trans, sys_trans, a_.env_vars, domains_, kMaxChecks);
+        a_.pruned = lost_.applies;
+        env_moves_ = MoveProduct(shifted(a_.env_vars, n_), compile(env_trans, n_), move_domains_);
+        const auto sys_next = shifted(a_.sys_vars, n_);
+        sys_moves_ = MoveProduct(sys_next, compile(concat(sys_trans, primed(lost_.kept)), n_), move_domains_);
+        if (!lost_.won.empty())
+            won_moves_ = MoveProduct(sys_next, compile(concat(sys_trans, primed(lost_.won)), n_), move_domains_);
         env_init_ = compile(spec, Part::EnvInit);
         sys_init_ = compile(spec, Part::SysInit);
         for (const auto& c : spec.part(Part::EnvGoals)) env_goal_f_.emplace_back(c.formula, n_);
@@ -162,6 +189,7 @@ public:
         const auto poll = [this] { check_limits(); };
         env_moves_.set_poll(poll);
         sys_moves_.set_poll(poll);
+        won_moves_.set_poll(poll);
     }
 
     Arena build() {
@@ -188,10 +216,19 @@ private:
 
     void add_initial_states() {
         MoveProduct env_init(a_.env_vars, env_init_, init_domains_);
-        MoveProduct sys_init(a_.sys_vars, sys_init_, init_domains_);
+        MoveProduct sys_init(a_.sys_vars, concat(sys_init_, compile(lost_.kept, n_)), init_domains_);
+        // The initial states left out (LostStates): the won ones, then the lost ones by conjunct.
+        std::vector<MoveProduct> won;
+        std::vector<MoveProduct> lost;
+        for (const auto& f : lost_.won)
+            won.emplace_back(a_.sys_vars, concat(sys_init_, compile({f}, n_)), init_domains_);
+        for (const auto& f : lost_.lost)
+            lost.emplace_back(a_.sys_vars, concat(sys_init_, compile({f}, n_)), init_domains_);
         const auto poll = [this] { check_limits(); };
         env_init.set_poll(poll);
         sys_init.set_poll(poll);
+        for (auto& p : won) p.set_poll(poll);
+        for (auto& p : lost) p.set_poll(poll);
         int32_t* values = slots_.data();
         a_.init_group_begin.push_back(0);
         if (!env_init.solve(values)) return;
@@ -210,10 +247,23 @@ private:
                     tick();
                 });
             }
+            add_one_initial_state(won, values);
+            add_one_initial_state(lost, values);
             a_.init_group_begin.push_back(static_cast<uint32_t>(a_.init_group_states.size()));
             tick();
         });
         group_of_ = {};
+    }
+
+    // One initial state of the current input among those of `products` (all won, or all
+    // lost: LostStates), if any: it stands for the others in the initial condition.
+    void add_one_initial_state(std::vector<MoveProduct>& products, int32_t* values) {
+        for (auto& p : products) {
+            if (!p.solve(values)) continue;
+            p.first(values);
+            a_.init_group_states.push_back(intern_state(values));
+            return;
+        }
     }
 
     uint32_t intern_state(const int32_t* values) {
@@ -243,7 +293,12 @@ private:
                 a_.move_state.push_back(s);
                 a_.move_input.push_back(intern_input(next));
                 a_.edge_begin.push_back(static_cast<uint32_t>(a_.edge_target.size()));
-                if (sys_moves_.solve(slots)) add_edges(slots, next);
+                if (!lost_.won.empty() && won_moves_.solve(slots)) {
+                    won_moves_.first(slots);  // a reply into a won state: no other is needed
+                    add_edge(intern_state(next));
+                } else if (sys_moves_.solve(slots)) {
+                    add_edges(slots, next);
+                }
                 tick();
             });
         }
@@ -283,7 +338,7 @@ private:
     [[nodiscard]] uint64_t working_bytes() const {
         // edge_move is filled at the end: count it now. The tables count their next growth.
         uint64_t b = a_.bytes() + a_.edge_target.size() * 4 + states_.bytes_after(4096) + inputs_.bytes_after(4096) +
-                     env_moves_.cache_bytes() + sys_moves_.cache_bytes() + group_of_.bytes();
+                     env_moves_.cache_bytes() + sys_moves_.cache_bytes() + won_moves_.cache_bytes() + group_of_.bytes();
         for (const auto& g : edge_goals_) b += g.words.capacity() * 8;
         return b;
     }
@@ -395,9 +450,12 @@ private:
     Arena a_;
     StateTable states_;
     StateTable inputs_;
-    std::vector<uint32_t> env_numbered_, sys_numbered_;  // states_.numbered() by player
+    std::vector<uint32_t> env_numbered_, sys_numbered_;        // states_.numbered() by player
+    static constexpr uint64_t kMaxChecks = uint64_t{1} << 18;  // lost_states()
+    LostStates lost_;
     MoveProduct env_moves_;
     MoveProduct sys_moves_;
+    MoveProduct won_moves_;  // replies into won states (LostStates::won)
     std::vector<CompiledFormula> env_init_, sys_init_, env_goal_f_, sys_goal_f_;
     std::vector<EdgeGoal> edge_goals_;
     std::vector<int32_t> slots_, input_scratch_;

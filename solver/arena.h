@@ -25,6 +25,8 @@ struct Arena {
     // Variables left out of the state because no transition or goal reads their current
     // value (ArenaOptions::drop_unread_variables): state() gives them their lowest value.
     std::vector<uint32_t> dropped_vars;
+    // Replies into lost states were left out (ArenaOptions::prune_lost_states applied).
+    bool pruned = false;
 
     PodVector<uint64_t> packed;       // codec.words() words per state
     PodVector<uint32_t> move_begin;   // state -> its moves [move_begin[s], move_begin[s+1])
@@ -70,6 +72,10 @@ struct ArenaOptions {
     // same moves, successors and goals, so the game keeps its winner; the counts and
     // Arena::state() then see the reduced state.
     bool drop_unread_variables = false;
+    // Leave out the system's replies into states it has lost for sure, and all but one such
+    // initial state per input (lost_states.h): the winner of every game on the arena stays,
+    // but the arena is no longer the whole game graph of the formulas.
+    bool prune_lost_states = false;
 };
 
 // The variables whose current value no transition or goal of `spec` reads.

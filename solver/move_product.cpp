@@ -92,6 +92,11 @@ bool MoveProduct::solve(int32_t* slots) {
     return true;
 }
 
+void MoveProduct::first(int32_t* slots) const {
+    for (const Factor& f : factors_)
+        for (uint32_t w = 0; w < f.width; ++w) slots[f.slots[w]] = f.data == nullptr ? f.domain.lo : f.data[w];
+}
+
 uint64_t MoveProduct::count() const {
     if (!solved_) return 0;
     uint64_t n = 1;

@@ -48,6 +48,8 @@ public:
         }
         visit(0, slots, f);
     }
+    // Sets the assigned slots of `slots` to one solution of the last solve() (which succeeded).
+    void first(int32_t* slots) const;
     // The number of independent parts (constrained and free), the condition not counted.
     [[nodiscard]] size_t parts() const { return parts_.size() - (has_condition_ ? 1 : 0) + free_.size(); }
     [[nodiscard]] uint64_t cache_bytes() const;

@@ -51,13 +51,15 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options) {
     ArenaOptions ao;
     ao.limits = ResourceLimits{options.max_states, options.max_memory_bytes, options.deadline};
     ao.progress = options.progress;
-    ao.drop_unread_variables =
-        options.drop_unread_variables && !options.strategy && !options.counterstrategy && !options.exact_counts;
+    const bool verdict_only = !options.strategy && !options.counterstrategy && !options.exact_counts;
+    ao.drop_unread_variables = options.drop_unread_variables && verdict_only;
+    ao.prune_lost_states = options.prune_lost_states && verdict_only;
     ResourceBudget budget(ao.limits);
     const Arena arena = build_arena(spec, ao, budget);
     result.stats.arena_seconds = seconds_since(t0);
     result.stats.states = arena.num_states();
     result.stats.dropped_variables = static_cast<uint32_t>(arena.dropped_vars.size());
+    result.stats.lost_states_pruned = arena.pruned;
     result.stats.env_moves = arena.num_moves();
     result.stats.edges = arena.num_edges();
     result.stats.arena_bytes = arena.bytes();
@@ -78,7 +80,7 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options) {
     result.stats.fixpoint_iterations = fp.iterations;
     result.stats.attractor_passes = fp.attractor_passes;
     result.realizable = fp.complete && initial_condition_holds(arena, fp.winning, init);
-    result.counts = count(arena, fp.winning, fp.complete && arena.dropped_vars.empty());
+    result.counts = count(arena, fp.winning, fp.complete && arena.dropped_vars.empty() && !arena.pruned);
     budget.hold(fp.rank.size() * uint64_t{arena.num_states()} * 8);  // rank and cell, while the strategy is built
 
     t0 = std::chrono::steady_clock::now();

@@ -34,6 +34,9 @@ struct SolveOptions {
     // Leave out of the state the variables whose current value no transition or goal reads
     // (ArenaOptions::drop_unread_variables) when neither a machine nor exact counts are asked for.
     bool drop_unread_variables = true;
+    // Likewise, leave out the replies into states the system has lost for sure
+    // (ArenaOptions::prune_lost_states).
+    bool prune_lost_states = true;
     std::function<void(const Progress&)> progress;  // called about once a second, may be empty
 };
 
@@ -50,7 +53,8 @@ struct SolveCounts {
 
 struct SolveStats {
     uint64_t states = 0;
-    uint32_t dropped_variables = 0;  // left out of the state (SolveOptions::drop_unread_variables)
+    uint32_t dropped_variables = 0;   // left out of the state (SolveOptions::drop_unread_variables)
+    bool lost_states_pruned = false;  // SolveOptions::prune_lost_states applied
     uint64_t env_moves = 0;
     uint64_t edges = 0;
     uint64_t arena_bytes = 0;

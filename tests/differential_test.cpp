@@ -128,6 +128,52 @@ void run_random(uint64_t first, uint64_t count, bool transition_goals) {
 TEST(DifferentialRandom, StateGoals) { run_random(100'000, 1500, false); }
 TEST(DifferentialRandom, TransitionGoals) { run_random(200'000, 1500, true); }
 
+// What differs between the verdict and diagnosis of solve() with and without
+// SolveOptions::prune_lost_states, or with the reference's verdict; "" when nothing.
+std::string pruning_disagreement(const Gr1Spec& spec, const ReferenceResult& ref, InitSemantics init, bool& applied) {
+    SolveOptions options;
+    options.init = init;
+    options.diagnose = true;
+    const SolveResult pruned = solve(spec, options);
+    options.prune_lost_states = false;
+    const SolveResult full = solve(spec, options);
+    applied = pruned.stats.lost_states_pruned;
+    if (full.stats.lost_states_pruned) return "pruned although prune_lost_states is off";
+    if (pruned.realizable != ref.realizable(init)) return "pruned verdict differs from the reference";
+    if (pruned.env_init_satisfiable != full.env_init_satisfiable || pruned.init_satisfiable != full.init_satisfiable ||
+        pruned.env_without_sys_init != full.env_without_sys_init)
+        return "initial-condition facts differ";
+    const Diagnosis& a = *pruned.diagnosis;
+    const Diagnosis& b = *full.diagnosis;
+    if (a.vacuous != b.vacuous || a.unsatisfiable != b.unsatisfiable || a.failure != b.failure ||
+        a.culprit_goal != b.culprit_goal || a.summary != b.summary || a.findings != b.findings)
+        return "diagnosis differs: " + a.summary + " / " + b.summary;
+    return {};
+}
+
+// Leaving out the replies into lost states keeps the verdict (the reference's) and the
+// diagnosis (without the pruning's), on specs where it applies.
+TEST(DifferentialRandom, LostStatePruningKeepsVerdictAndDiagnosis) {
+    size_t failures = 0;
+    size_t applied = 0;
+    for (uint64_t seed = 300'000; seed < 301'500; ++seed) {
+        RandomSpecOptions opt;
+        opt.transition_goals = seed % 2 == 0;
+        const Gr1Spec spec = random_spec(seed, opt);
+        const ReferenceResult ref = reference_solve(spec);
+        for (InitSemantics init : {InitSemantics::EnvAllSysExists, InitSemantics::All}) {
+            bool on = false;
+            const std::string what = pruning_disagreement(spec, ref, init, on);
+            applied += on ? 1 : 0;
+            if (!what.empty() && ++failures <= kShownFailures)
+                ADD_FAILURE() << "seed " << seed << ", init " << init_semantics_name(init) << ": " << what << '\n'
+                              << spec_text(spec);
+        }
+    }
+    EXPECT_EQ(failures, 0U);
+    EXPECT_GT(applied, 150U) << "the pruning applied too rarely for this test to say much";
+}
+
 // docs/SLUGS.md 2.4's edge-case table, through solve().
 TEST(DifferentialEdgeCases, SlugsTable) {
     const auto ab = [] {

@@ -92,6 +92,56 @@ TEST(Solver, CurrentStateSafetyViolatedAtTheStartIsUnrealizable) {
     EXPECT_FALSE(run(t.spec, InitSemantics::EnvAllSysExists).realizable);
 }
 
+// The verdict of the default path (no machine: SolveOptions::prune_lost_states applies).
+SolveResult verdict(const Gr1Spec& spec, bool prune) {
+    SolveOptions o;
+    o.init = InitSemantics::EnvAllSysExists;
+    o.prune_lost_states = prune;
+    return solve(spec, o);
+}
+
+// G !b leaves the system no reply where b holds; there the environment (G !b too) has no move
+// either, so a reply b' wins: the system wins by making the environment stuck.
+TEST(Solver, AReplyIntoAStateWhereTheEnvironmentIsStuckWins) {
+    TinySpec t;
+    t.add(Part::SysInit, !TinySpec::b())
+        .add(Part::EnvTrans, !TinySpec::b())
+        .add(Part::SysTrans, !TinySpec::b())
+        .add(Part::SysGoals, Formula::constant(false));
+    const auto pruned = verdict(t.spec, true);
+    EXPECT_TRUE(pruned.stats.lost_states_pruned);
+    EXPECT_TRUE(pruned.realizable);
+    EXPECT_TRUE(verdict(t.spec, false).realizable);
+}
+
+// The same, with the environment stuck by a conjunct over its next input: the environment is
+// not always able to move, so no state is known lost and nothing is pruned.
+TEST(Solver, NoPruningWhenTheEnvironmentCanBeStuckByItsNextInput) {
+    TinySpec t;
+    t.add(Part::SysInit, !TinySpec::b())
+        .add(Part::EnvTrans, !(TinySpec::b() & TinySpec::a(true)))
+        .add(Part::EnvTrans, !(TinySpec::b() & !TinySpec::a(true)))
+        .add(Part::SysTrans, !TinySpec::b())
+        .add(Part::SysGoals, Formula::constant(false));
+    const auto r = verdict(t.spec, true);
+    EXPECT_FALSE(r.stats.lost_states_pruned);
+    EXPECT_TRUE(r.realizable);
+}
+
+// A goal that only a lost state meets: unrealizable with and without the pruning, which
+// leaves the replies b' out (one state fewer; a, read by nothing, is left out of the state).
+TEST(Solver, AGoalOnlyALostStateMeetsIsUnrealizable) {
+    TinySpec t;
+    t.add(Part::SysInit, !TinySpec::b()).add(Part::SysTrans, !TinySpec::b()).add(Part::SysGoals, TinySpec::b());
+    const auto pruned = verdict(t.spec, true);
+    const auto full = verdict(t.spec, false);
+    EXPECT_TRUE(pruned.stats.lost_states_pruned);
+    EXPECT_FALSE(pruned.realizable);
+    EXPECT_FALSE(full.realizable);
+    EXPECT_EQ(full.stats.states, 2U);    // b, !b
+    EXPECT_EQ(pruned.stats.states, 1U);  // !b
+}
+
 TEST(Solver, FallingEdgeGoalNeedsTheTransitionReading) {
     TinySpec t;  // "b falls infinitely often": b & !b'. The system can toggle b freely.
     t.add(Part::SysGoals, TinySpec::b() & !TinySpec::b(true));
