@@ -85,6 +85,14 @@ std::vector<Lit> fixing(Encoding& enc, const std::map<VarRef, int32_t>& a, uint3
     return out;
 }
 
+// fixing() of each assignment.
+std::vector<std::vector<Lit>> fixings(Encoding& enc, const std::vector<std::map<VarRef, int32_t>>& all,
+                                      uint32_t step) {
+    std::vector<std::vector<Lit>> out;
+    for (const auto& a : all) out.push_back(fixing(enc, a, step));
+    return out;
+}
+
 bool eval(const Formula& f, const std::map<VarRef, int32_t>& a) {
     return evaluate(f, [&](VarRef r) { return a.at(r); });
 }
@@ -127,12 +135,8 @@ TEST(EncoderTseitin, AddedConstraintsAgreeWithTheEvaluatorWithAndWithoutAGuard) 
         const Lit g = guarded.cnf().new_var();
         guarded.add(f, 1, kHard, g);
         const auto all = assignments(f.support(), vs);
-        std::vector<std::vector<Lit>> fixes;
-        std::vector<std::vector<Lit>> guarded_fixes;
-        for (const auto& a : all) {
-            fixes.push_back(fixing(enc, a, 1));
-            guarded_fixes.push_back(fixing(guarded, a, 1));
-        }
+        const auto fixes = fixings(enc, all, 1);
+        const auto guarded_fixes = fixings(guarded, all, 1);
         SatSolver s = make_solver(enc.cnf());
         SatSolver sg = make_solver(guarded.cnf());
         for (size_t k = 0; k < all.size(); ++k) {
@@ -203,11 +207,8 @@ TEST(EncoderTseitin, LargeTwoVariableComparisonsAgreeWithTheEvaluator) {
         const Lit x = enc.literal(f, 2);
         Encoding added(vs);
         added.add(f, 2);
-        std::vector<std::vector<Lit>> fixes, added_fixes;
-        for (const auto& a : all) {
-            fixes.push_back(fixing(enc, a, 2));
-            added_fixes.push_back(fixing(added, a, 2));
-        }
+        const auto fixes = fixings(enc, all, 2);
+        const auto added_fixes = fixings(added, all, 2);
         SatSolver s = make_solver(enc.cnf());
         SatSolver sa = make_solver(added.cnf());
         for (size_t k = 0; k < all.size(); ++k) {
