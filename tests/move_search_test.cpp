@@ -155,6 +155,27 @@ TEST(MoveSearch, DomainsThatEndAtInt32MaxAreEnumeratedWithoutOverflow) {
     EXPECT_EQ(visited(free_slots, assign, values).size(), 4U);
 }
 
+// Projections that never repeat: after 2^16 look-ups without hits the cache switches itself
+// off (ids become 0), and every answer before and after is still the one solution y' = x'.
+TEST(MoveSearch, ACacheThatNeverHitsSwitchesOffAndStaysCorrect) {
+    const Gr1Spec spec = slugs::parse_structuredslugs(
+        "[INPUT]\nx:0...99999\n[OUTPUT]\ny:0...99999\n[SYS_TRANS]\ny' = x'\n", "distinct.structuredslugs");
+    MoveEnumerator one({3}, compiled(spec, Part::SysTrans), slot_domains(spec));
+    std::vector<int32_t> values(4, 0);
+    uint32_t cached = 0;
+    for (int32_t k = 0; k < 70'000; ++k) {
+        values[2] = k;
+        const auto s = one.solutions(values.data());
+        ASSERT_EQ(s.count, 1U) << k;
+        ASSERT_EQ(s[0][0], k);
+        cached += s.id != 0 ? 1 : 0;
+    }
+    EXPECT_GE(cached, 65'000U);  // cached until judged
+    EXPECT_LT(cached, 70'000U);  // and not after
+    values[2] = 5;
+    EXPECT_EQ(one.solutions(values.data()).id, 0U);
+}
+
 // A search stops when its poll throws: a long enumeration can be interrupted inside.
 TEST(MoveSearch, APollThatThrowsStopsTheSearch) {
     const Gr1Spec spec = slugs::parse_structuredslugs(
