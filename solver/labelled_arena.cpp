@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <set>
 #include <stdexcept>
-#include <unordered_map>
 
+#include "solver/guard_index.h"
 #include "solver/sys_fixpoint.h"
 
 namespace gr1x {
@@ -48,39 +48,6 @@ Bitset reindex(const Bitset& bits, const std::vector<uint32_t>& kept) {
     return out;
 }
 
-// The droppable safeties by the guard `slot = value -> ...` over a current value, when
-// they have one: at a state only those whose guard holds there (and the unguarded) can be
-// violated.
-class GuardIndex {
-public:
-    GuardIndex(const std::vector<CompiledFormula>& fs, uint32_t num_vars) {
-        for (uint32_t k = 0; k < fs.size(); ++k) {
-            uint32_t slot = 0;
-            int64_t value = 0;
-            if (!fs[k].guard(slot, value) || slot >= num_vars) {
-                unguarded_.push_back(k);
-                continue;
-            }
-            auto it = std::find_if(by_slot_.begin(), by_slot_.end(), [&](const auto& b) { return b.first == slot; });
-            if (it == by_slot_.end()) it = by_slot_.insert(by_slot_.end(), {slot, {}});
-            it->second[value].push_back(k);
-        }
-    }
-    template <class F>
-    void for_each(const int32_t* slots, F&& f) const {
-        for (const uint32_t k : unguarded_) f(k);
-        for (const auto& [slot, by_value] : by_slot_) {
-            const auto it = by_value.find(slots[slot]);
-            if (it != by_value.end())
-                for (const uint32_t k : it->second) f(k);
-        }
-    }
-
-private:
-    std::vector<uint32_t> unguarded_;
-    std::vector<std::pair<uint32_t, std::unordered_map<int64_t, std::vector<uint32_t>>>> by_slot_;
-};
-
 }  // namespace
 
 LabelledArena::LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, const ArenaOptions& options)
@@ -120,7 +87,8 @@ void LabelledArena::label_initial_states(const std::vector<CompiledFormula>& ini
 void LabelledArena::label_edges(const std::vector<CompiledFormula>& trans, const ResourceLimits& limits) {
     const Arena& b = base_;
     const uint32_t n = b.num_vars;
-    const GuardIndex guards(trans, n);
+    GuardIndex guards;  // at a state only those whose guard holds (and the unguarded) can be violated
+    for (uint32_t k = 0; k < trans.size(); ++k) guards.add(k, trans[k], [&](uint32_t slot) { return slot < n; });
     std::vector<bool> current(2 * size_t{n}, false);
     std::fill(current.begin(), current.begin() + n, true);
     std::vector<int32_t> slots(2 * size_t{n}, 0);
@@ -139,6 +107,7 @@ void LabelledArena::label_edges(const std::vector<CompiledFormula>& trans, const
                 for (uint32_t e = e0; e < e1; ++e) pairs.emplace_back(e, k);
             else if (v == 2)
                 open.push_back(k);
+            return true;
         });
         for (uint32_t e = e0; e < e1 && !open.empty(); ++e) {
             b.codec.unpack(b.packed.data() + size_t{b.edge_target[e]} * b.codec.words(), slots.data() + n);

@@ -34,16 +34,7 @@ MoveEnumerator::MoveEnumerator(std::vector<uint32_t> assign, std::vector<Compile
     for (uint32_t level = 1; level < at_level_.size(); ++level) {
         for (const uint32_t c : at_level_[level]) {
             level_of_[c] = level;
-            uint32_t slot = 0;
-            int64_t value = 0;
-            if (!conjuncts_[c].guard(slot, value) || !known_[slot]) {
-                unguarded_.push_back(c);
-                continue;
-            }
-            auto it =
-                std::find_if(guarded_.begin(), guarded_.end(), [&](const GuardIndex& g) { return g.slot == slot; });
-            if (it == guarded_.end()) it = guarded_.insert(guarded_.end(), GuardIndex{slot, {}});
-            it->by_value[value].push_back(c);
+            guards_.add(c, conjuncts_[c], [&](uint32_t slot) { return known_[slot]; });
         }
     }
     alone_.assign(conjuncts_.size(), false);
@@ -72,14 +63,7 @@ bool MoveEnumerator::specialise(const int32_t* slots) {
         if (v == 2) active_[level_of_[c]].push_back(c);
         return v != 0;
     };
-    for (const uint32_t c : unguarded_)
-        if (!consider(c)) return false;
-    for (const auto& g : guarded_) {
-        const auto it = g.by_value.find(slots[g.slot]);
-        if (it == g.by_value.end()) continue;  // every guard false: all true
-        for (const uint32_t c : it->second)
-            if (!consider(c)) return false;
-    }
+    if (!guards_.for_each(slots, consider)) return false;
     for (auto& a : active_) std::sort(a.begin(), a.end());
     narrow(slots);
     return true;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "solver/compiled_formula.h"
+#include "solver/guard_index.h"
 #include "solver/pod_vector.h"
 #include "solver/value_set.h"
 
@@ -77,12 +78,7 @@ private:
     std::vector<bool> known_;                      // per slot: not assigned by this enumerator
     // Conjuncts `slot = value -> ...` on an input slot, by slot then value: only the bucket
     // of the slot's current value can be undecided.
-    struct GuardIndex {
-        uint32_t slot;
-        std::unordered_map<int64_t, std::vector<uint32_t>> by_value;
-    };
-    std::vector<GuardIndex> guarded_;
-    std::vector<uint32_t> unguarded_;  // the other conjuncts of levels >= 1
+    GuardIndex guards_;  // the conjuncts of levels >= 1, by their guard over a known slot
     std::vector<uint32_t> level_of_;
     std::vector<bool> alone_;  // per conjunct: reads one assigned slot, its level's
     // Per level: the values to try for its slot (narrowed by specialise()), or all.
