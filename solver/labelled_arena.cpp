@@ -95,6 +95,7 @@ void LabelledArena::label_edges(const std::vector<CompiledFormula>& trans, const
     std::vector<std::pair<uint32_t, uint32_t>> pairs;  // (edge, safety) violations of one state
     std::vector<uint32_t> open;                        // safeties that depend on the move
     label_begin_.assign(size_t{b.num_edges()} + 1, 0);
+    const uint64_t base_bytes = b.bytes() + label_begin_.bytes();
     for (uint32_t s = 0; s < b.num_states(); ++s) {
         const uint32_t e0 = b.edge_begin[b.move_begin[s]];
         const uint32_t e1 = b.edge_begin[b.move_begin[s + 1]];
@@ -120,7 +121,7 @@ void LabelledArena::label_edges(const std::vector<CompiledFormula>& trans, const
             label_begin_[e] = static_cast<uint32_t>(labels_.size());
             for (; i < pairs.size() && pairs[i].first == e; ++i) labels_.push_back(pairs[i].second);
         }
-        if (b.bytes() + labels_.bytes() > limits.max_memory_bytes)
+        if (base_bytes + labels_.bytes() > limits.max_memory_bytes)
             throw ResourceLimit("beyond --max-memory " + byte_size(limits.max_memory_bytes) +
                                 " while labelling the arena of the core's checks");
     }

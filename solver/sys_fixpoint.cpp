@@ -182,7 +182,7 @@ private:
                 count_[m] = good ? kHeld : 0;
                 open += good ? 0 : 1;
             }
-            count_of_state(s) = open;
+            state_count_[s] = open;
             if (open == 0) attract(y, s, 1, rank, tail);
         }
         for (uint32_t head = 0; head < tail; ++head) {
@@ -194,7 +194,7 @@ private:
                 const uint32_t s = a_.move_state[m];
                 if (count_[m] == kHeld || y.test(s)) continue;
                 count_[m] = kHeld;
-                if (--count_of_state(s) == 0) attract(y, s, layer + 1, rank, tail);
+                if (--state_count_[s] == 0) attract(y, s, layer + 1, rank, tail);
             }
         }
         if (cell != nullptr) y.for_each([&](uint32_t s) { (*cell)[s] = 0; });
@@ -206,8 +206,6 @@ private:
         if (rank != nullptr) (*rank)[s] = layer;
         queue_[tail++] = s;
     }
-
-    uint32_t& count_of_state(uint32_t s) { return state_count_[s]; }
 
     // nu Z. cox(Z): nu X with every edge good through X alone (no goal, Y empty).
     Bitset safe_region() {
