@@ -66,6 +66,8 @@ std::vector<std::smatch> all_matches(const std::string& text, const std::regex& 
         out.push_back(*it);
     return out;
 }
+// The matches point into `text`, so it must outlive them.
+std::vector<std::smatch> all_matches(std::string&& text, const std::regex& re) = delete;
 
 // The text between the element with id="id" and the end of its section.
 std::string part_of(const std::string& html, const std::string& id) {
@@ -240,7 +242,8 @@ TEST(HtmlReport, DeadlockStepShowsTheRegionTheInputAndTheCollidingSentences) {
 // The keys of each "How to fix it" suggestion in the report, in list order.
 std::vector<std::vector<std::string>> fix_keys(const std::string& html) {
     std::vector<std::vector<std::string>> out;
-    for (const auto& m : all_matches(part_of(html, "fixes"), std::regex("<li class=\"fix\" data-keys=\"([^\"]*)\"")))
+    const std::string fixes = part_of(html, "fixes");
+    for (const auto& m : all_matches(fixes, std::regex("<li class=\"fix\" data-keys=\"([^\"]*)\"")))
         out.push_back(nlohmann::json::parse(std::regex_replace(m[1].str(), std::regex("&quot;"), "\"")));
     return out;
 }
