@@ -43,7 +43,7 @@ RunStats explain_stats(const Explanation& e, double parse_seconds, double explai
            << " SAT calls, " << with_commas(x.clauses) << " clauses, the largest query " << with_commas(x.largest_query)
            << "), checks " << x.check_seconds << " s ("
            << e.verify_checks + (e.minimal ? e.minimal->realizability_checks : 0) << " realizability checks, "
-           << x.arena_builds << " arena builds)";
+           << x.attraction_proofs << " of them by attraction, " << x.arena_builds << " arena builds)";
     st.explanation_detail = detail.str();
     if (fixes) {
         st.repair_seconds = fixes->seconds;

@@ -162,6 +162,7 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options) {
     }
     e.stats.check_seconds += seconds_since(t0);
     e.stats.arena_builds = oracle.arena_builds();
+    e.stats.attraction_proofs = oracle.attraction_proofs();
     e.explained = true;
     return e;
 }

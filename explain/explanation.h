@@ -49,11 +49,12 @@ struct DeadlockCase {
 
 // Where an explanation's time went (the --stats line of explain).
 struct ExplainStats {
-    double core_seconds = 0;     // finding the SAT core (queries built and their group-MUS)
-    double check_seconds = 0;    // realizability checks: verification, trimming, minimization
-    uint64_t clauses = 0;        // clauses of every SAT query built, summed
-    uint64_t largest_query = 0;  // clauses of the largest one
-    uint32_t arena_builds = 0;   // arenas the checks built (a labelled arena counts once)
+    double core_seconds = 0;         // finding the SAT core (queries built and their group-MUS)
+    double check_seconds = 0;        // realizability checks: verification, trimming, minimization
+    uint64_t clauses = 0;            // clauses of every SAT query built, summed
+    uint64_t largest_query = 0;      // clauses of the largest one
+    uint32_t arena_builds = 0;       // arenas the checks built (a labelled arena counts once)
+    uint32_t attraction_proofs = 0;  // checks answered by attraction to a known winning region
 };
 
 struct Explanation {

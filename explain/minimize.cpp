@@ -65,9 +65,34 @@ bool RealizabilityOracle::realizable(const std::vector<bool>& asked) {
         if (subset(u, keep)) return false;
     ++checks_;
     const std::optional<KeptConjuncts> k = kept(keep);
-    const bool result = k ? labelled_->realizable(*k, options_.init.value_or(spec_.init)) : solve_directly(keep);
+    const bool result = k ? solve_labelled(*k) : solve_directly(keep);
     record(keep, result);
     return result;
+}
+
+bool RealizabilityOracle::solve_labelled(const KeptConjuncts& keep) {
+    if (superset_ && superset_->covers(keep) && superset_->proves_realizable(keep)) {
+        ++attraction_proofs_;
+        return true;
+    }
+    if (superset_ && superset_->covers(keep)) return labelled_->realizable(keep, options_.init.value_or(spec_.init));
+    // A set not covered: solved exactly, it covers the next ones when it is unrealizable. A
+    // covering one stays even if this one is smaller: its arena is the smaller one (each
+    // dropped safety lets the robot move more) and its proofs are as good in deletion.
+    SupersetWinning solved(*labelled_, keep, options_.init.value_or(spec_.init));
+    const bool result = solved.realizable();
+    if (!result) superset_.emplace(std::move(solved));
+    return result;
+}
+
+void RealizabilityOracle::expect_subsets_of(const std::vector<bool>& set) {
+    const std::optional<KeptConjuncts> k = kept(set);
+    if (!k) return;
+    if (superset_) {
+        const KeptConjuncts& u = superset_->member();
+        if (u.sys_trans == k->sys_trans && u.sys_init == k->sys_init && u.sys_goals == k->sys_goals) return;
+    }
+    superset_.emplace(*labelled_, *k, options_.init.value_or(spec_.init));
 }
 
 std::optional<KeptConjuncts> RealizabilityOracle::kept(const std::vector<bool>& asked) const {
@@ -94,6 +119,7 @@ void RealizabilityOracle::record(const std::vector<bool>& keep, bool realizable)
 bool RealizabilityOracle::in_focus(const std::vector<bool>& keep) const { return labelled_ && subset(keep, universe_); }
 
 bool RealizabilityOracle::focus(const std::vector<bool>& asked, uint64_t max_states) {
+    superset_.reset();
     labelled_.reset();
     const std::vector<bool> universe = with_idle(asked);
     universe_ = universe;
@@ -130,6 +156,7 @@ namespace {
 
 // Deletion inside `core`, which is unrealizable.
 void delete_members(RealizabilityOracle& oracle, std::vector<bool>& core) {
+    oracle.expect_subsets_of(core);
     for (size_t g = 0; g < core.size(); ++g) {
         if (!core[g]) continue;
         core[g] = false;

@@ -13,6 +13,7 @@
 
 #include "solver/labelled_arena.h"
 #include "solver/solve.h"
+#include "solver/superset_winning.h"
 #include "spec/gr1_spec.h"
 
 namespace gr1x {
@@ -33,7 +34,10 @@ Gr1Spec restrict_guarantees(const Gr1Spec& spec, const std::vector<GuaranteeRef>
                             const std::vector<bool>& keep);
 
 // Realizability of subsets of `groups`, memoized. After focus(), the subsets of the focus
-// are checked on one labelled arena (solver/labelled_arena.h): a fixpoint each, not a rebuild.
+// are checked on one labelled arena (solver/labelled_arena.h): a fixpoint each, not a rebuild;
+// a subset of a set found unrealizable there (or of the one named by
+// expect_subsets_of) is first tried by attraction to that set's winning region
+// (solver/superset_winning.h), one backward pass, and solved only when that proves nothing.
 // Idle safeties (explain/idle_guarantees.h) are kept in every check: they change no verdict,
 // and dropping them would only enlarge the arena.
 class RealizabilityOracle {
@@ -47,11 +51,16 @@ public:
     // dropped); later checks of such subsets use it. Returns false, and checks keep
     // rebuilding, when that arena would exceed `max_states` or the memory limit.
     bool focus(const std::vector<bool>& universe, uint64_t max_states);
+    // The next checks will mostly be of subsets of `set` (deletion inside a core): solve it
+    // exactly once, so that their realizability can be proved by attraction.
+    void expect_subsets_of(const std::vector<bool>& set);
     // The labelled arena of the focus and the flags of `keep` on it; none without a focus
     // or when `keep` is outside it.
     [[nodiscard]] const LabelledArena* labelled() const { return labelled_ ? &*labelled_ : nullptr; }
     [[nodiscard]] std::optional<KeptConjuncts> kept(const std::vector<bool>& keep) const;
     [[nodiscard]] uint32_t checks() const { return checks_; }  // solver calls made
+    // Of those, the ones answered by attraction to a superset's winning region.
+    [[nodiscard]] uint32_t attraction_proofs() const { return attraction_proofs_; }
     [[nodiscard]] uint32_t arena_builds() const { return arena_builds_; }
     [[nodiscard]] const std::vector<GuaranteeRef>& groups() const { return groups_; }
     [[nodiscard]] const SolveOptions& options() const { return options_; }
@@ -60,6 +69,7 @@ private:
     [[nodiscard]] bool in_focus(const std::vector<bool>& keep) const;
     [[nodiscard]] std::vector<bool> with_idle(std::vector<bool> keep) const;
     [[nodiscard]] bool solve_directly(const std::vector<bool>& keep);
+    [[nodiscard]] bool solve_labelled(const KeptConjuncts& keep);
 
     const Gr1Spec& spec_;
     std::vector<GuaranteeRef> groups_;
@@ -67,10 +77,12 @@ private:
     std::vector<std::vector<bool>> realizable_sets_, unrealizable_sets_;
     uint32_t checks_ = 0;
     uint32_t arena_builds_ = 0;
+    uint32_t attraction_proofs_ = 0;
     std::vector<bool> universe_;
     std::optional<LabelledArena> labelled_;
-    std::vector<size_t> label_group_;  // per droppable entry (sys_trans, sys_init, sys_goals order): its group
-    std::vector<bool> idle_;           // per group: an idle safety (explain/idle_guarantees.h), always kept
+    std::optional<SupersetWinning> superset_;  // on labelled_: a set solved there exactly
+    std::vector<size_t> label_group_;          // per droppable entry (sys_trans, sys_init, sys_goals order): its group
+    std::vector<bool> idle_;                   // per group: an idle safety (explain/idle_guarantees.h), always kept
 };
 
 enum class MinimizeMethod : uint8_t {

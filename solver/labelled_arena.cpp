@@ -34,7 +34,7 @@ void check_size(const std::vector<bool>& keep, size_t n) {
     if (keep.size() != n) throw std::invalid_argument("LabelledArena: the kept flags do not match the droppable list");
 }
 
-constexpr uint32_t kNone = 0xffffffffU;
+constexpr uint32_t kNone = LabelledArena::kNoState;
 
 bool packed_less(const uint64_t* a, const uint64_t* b, uint32_t words) {
     return std::lexicographical_compare(a, a + words, b, b + words);
@@ -245,9 +245,16 @@ Bitset LabelledArena::starts(const std::vector<bool>& keep) const {
     return start;
 }
 
-Arena LabelledArena::restrict(const KeptConjuncts& keep) const { return filtered(keep, true); }
+Arena LabelledArena::restrict(const KeptConjuncts& keep) const {
+    std::vector<uint32_t> id;
+    return filtered(keep, true, id);
+}
 
-Arena LabelledArena::filtered(const KeptConjuncts& keep, bool with_states) const {
+Arena LabelledArena::restrict_ids(const KeptConjuncts& keep, std::vector<uint32_t>& id) const {
+    return filtered(keep, false, id);
+}
+
+Arena LabelledArena::filtered(const KeptConjuncts& keep, bool with_states, std::vector<uint32_t>& id) const {
     check_size(keep.sys_trans, droppable_.sys_trans.size());
     check_size(keep.sys_init, droppable_.sys_init.size());
     check_size(keep.sys_goals, droppable_.sys_goals.size());
@@ -256,7 +263,7 @@ Arena LabelledArena::filtered(const KeptConjuncts& keep, bool with_states) const
     const Bitset start = starts(keep.sys_init);
     // The states reachable from the kept starts over the allowed edges, renumbered in order.
     const uint32_t n = b.num_states();
-    std::vector<uint32_t> id(n, kNone);
+    id.assign(n, kNone);
     std::vector<uint32_t> queue;
     auto reach = [&](uint32_t s) {
         if (id[s] != kNone) return;
@@ -333,7 +340,8 @@ Arena LabelledArena::filtered(const KeptConjuncts& keep, bool with_states) const
 }
 
 bool LabelledArena::realizable(const KeptConjuncts& keep, InitSemantics init) const {
-    const Arena a = filtered(keep, false);
+    std::vector<uint32_t> id;
+    const Arena a = filtered(keep, false, id);
     SysFixpointOptions o;
     o.keep_going = [&](const Bitset& upper) { return initial_condition_holds(a, upper, init); };
     const SysFixpoint fp = solve_sys_fixpoint(a, o);

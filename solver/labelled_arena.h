@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "solver/arena.h"
@@ -44,6 +45,10 @@ public:
     // (every other conjunct of the spec is kept). Throws std::invalid_argument when `keep`
     // does not match.
     [[nodiscard]] Arena restrict(const KeptConjuncts& keep) const;
+    // restrict(), without the states' valuations, and per base state its id in that arena
+    // (kNoState when it is not reachable there) in `id`.
+    [[nodiscard]] Arena restrict_ids(const KeptConjuncts& keep, std::vector<uint32_t>& id) const;
+    static constexpr uint32_t kNoState = 0xffffffffU;
     // Is that spec realizable under `init`?
     [[nodiscard]] bool realizable(const KeptConjuncts& keep, InitSemantics init) const;
 
@@ -57,6 +62,12 @@ public:
 
     [[nodiscard]] const Arena& base() const { return base_; }
     [[nodiscard]] const DroppableConjuncts& droppable() const { return droppable_; }
+    // The edges of base() that violate droppable safety k, ascending.
+    [[nodiscard]] std::span<const uint32_t> violators(uint32_t k) const {
+        return {violators_.data() + violator_begin_[k], violators_.data() + violator_begin_[k + 1]};
+    }
+    // Does base edge `edge` violate none of the kept safeties (flags as KeptConjuncts::sys_trans)?
+    [[nodiscard]] bool allowed(const std::vector<bool>& keep, uint32_t edge) const;
 
 private:
     void label_initial_states(const std::vector<CompiledFormula>& init);
@@ -69,11 +80,11 @@ private:
     void for_each_allowed(uint32_t m, const std::vector<uint32_t>& extra, F&& f) const;
     [[nodiscard]] std::vector<Bitset> kept_goals(const std::vector<bool>& keep) const;
     [[nodiscard]] Bitset starts(const std::vector<bool>& keep) const;
-    // restrict(); without the states' valuations unless `with_states` (a fixpoint needs none).
-    [[nodiscard]] Arena filtered(const KeptConjuncts& keep, bool with_states) const;
+    // restrict(); without the states' valuations unless `with_states` (a fixpoint needs none);
+    // `id` as restrict_ids().
+    [[nodiscard]] Arena filtered(const KeptConjuncts& keep, bool with_states, std::vector<uint32_t>& id) const;
 
     [[nodiscard]] std::optional<uint32_t> find_state(const Valuation& v) const;
-    [[nodiscard]] bool allowed(const std::vector<bool>& keep, uint32_t edge) const;
     [[nodiscard]] bool same_input(uint32_t move, const Valuation& input) const;
 
     DroppableConjuncts droppable_;

@@ -10,43 +10,17 @@
 #include <set>
 
 #include "explain/minimize.h"
+#include "tests/support/guarantee_family.h"
 #include "tests/support/random_spec.h"
 #include "tests/support/reference_solver.h"
 
 namespace gr1x {
 namespace {
 
-struct Family {
-    Gr1Spec spec;
-    std::vector<GuaranteeRef> groups;  // every guarantee conjunct of origin User, SysInit included
-    DroppableConjuncts droppable;      // the same, by part
-};
-
-Family family_of(Gr1Spec spec) {
-    Family f{std::move(spec), {}, {}};
-    f.groups = guarantee_groups(f.spec, InitSemantics::EnvAllSysExists);
-    for (const GuaranteeRef& g : f.groups) {
-        auto& list = g.part == Part::SysTrans  ? f.droppable.sys_trans
-                     : g.part == Part::SysInit ? f.droppable.sys_init
-                                               : f.droppable.sys_goals;
-        list.push_back(g.index);
-    }
-    return f;
-}
-
-// The flags of subset `bits` (bit g: group g kept), in the droppable lists' order.
-KeptConjuncts kept_of(const Family& f, uint32_t bits, std::vector<bool>& keep) {
-    KeptConjuncts k;
-    keep.assign(f.groups.size(), false);
-    for (size_t g = 0; g < f.groups.size(); ++g) {
-        keep[g] = ((bits >> g) & 1U) != 0;
-        auto& flags = f.groups[g].part == Part::SysTrans  ? k.sys_trans
-                      : f.groups[g].part == Part::SysInit ? k.sys_init
-                                                          : k.sys_goals;
-        flags.push_back(keep[g]);
-    }
-    return k;
-}
+using test::flags_of;
+using test::kept_of;
+using Family = test::GuaranteeFamily;
+constexpr auto family_of = test::guarantee_family;
 
 std::set<Valuation> starts_of(const Arena& a) {
     std::set<Valuation> out;
@@ -62,8 +36,8 @@ TEST(LabelledArena, EverySubsetIsTheArenaAndTheVerdictOfTheRestrictedSpec) {
         ++families;
         const LabelledArena labelled(f.spec, f.droppable, ArenaOptions{});
         for (uint32_t bits = 0; bits < (1U << f.groups.size()); ++bits) {
-            std::vector<bool> keep;
-            const KeptConjuncts k = kept_of(f, bits, keep);
+            const std::vector<bool> keep = flags_of(f, bits);
+            const KeptConjuncts k = kept_of(f, bits);
             const Gr1Spec restricted = restrict_guarantees(f.spec, f.groups, keep);
             const Arena direct = build_arena(restricted, ArenaOptions{});
             const Arena filtered = labelled.restrict(k);
