@@ -71,28 +71,31 @@ bool RealizabilityOracle::realizable(const std::vector<bool>& asked) {
 }
 
 bool RealizabilityOracle::solve_labelled(const KeptConjuncts& keep) {
+    const InitSemantics init = options_.init.value_or(spec_.init);
     if (superset_ && superset_->covers(keep) && superset_->proves_realizable(keep)) {
         ++attraction_proofs_;
         return true;
     }
-    if (superset_ && superset_->covers(keep)) return labelled_->realizable(keep, options_.init.value_or(spec_.init));
-    // A set not covered: solved exactly, it covers the next ones when it is unrealizable. A
-    // covering one stays even if this one is smaller: its arena is the smaller one (each
-    // dropped safety lets the robot move more) and its proofs are as good in deletion.
-    SupersetWinning solved(*labelled_, keep, options_.init.value_or(spec_.init));
-    const bool result = solved.realizable();
-    if (!result) superset_.emplace(std::move(solved));
+    const bool result = labelled_->realizable(keep, init);
+    // Solving the expected superset exactly pays once subsets of it turn out realizable
+    // (deletion keeping members): after the second such check. An unrealizable set that
+    // the solved one does not cover (deletion dropped an initial conjunct) is expected next.
+    if (result && !superset_ && expected_ && keeps_within(keep, *expected_) && ++expected_realizable_ == 2)
+        superset_.emplace(*labelled_, *expected_, init);
+    if (!result && !(superset_ && superset_->covers(keep))) {
+        superset_.reset();
+        expected_ = keep;
+        expected_realizable_ = 0;
+    }
     return result;
 }
 
 void RealizabilityOracle::expect_subsets_of(const std::vector<bool>& set) {
-    const std::optional<KeptConjuncts> k = kept(set);
-    if (!k) return;
-    if (superset_) {
-        const KeptConjuncts& u = superset_->member();
-        if (u.sys_trans == k->sys_trans && u.sys_init == k->sys_init && u.sys_goals == k->sys_goals) return;
-    }
-    superset_.emplace(*labelled_, *k, options_.init.value_or(spec_.init));
+    std::optional<KeptConjuncts> k = kept(set);
+    if (superset_ && k && superset_->member() == *k) return;
+    superset_.reset();
+    expected_ = std::move(k);
+    expected_realizable_ = 0;
 }
 
 std::optional<KeptConjuncts> RealizabilityOracle::kept(const std::vector<bool>& asked) const {
@@ -120,6 +123,7 @@ bool RealizabilityOracle::in_focus(const std::vector<bool>& keep) const { return
 
 bool RealizabilityOracle::focus(const std::vector<bool>& asked, uint64_t max_states) {
     superset_.reset();
+    expected_.reset();
     labelled_.reset();
     const std::vector<bool> universe = with_idle(asked);
     universe_ = universe;

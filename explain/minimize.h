@@ -35,11 +35,11 @@ Gr1Spec restrict_guarantees(const Gr1Spec& spec, const std::vector<GuaranteeRef>
 
 // Realizability of subsets of `groups`, memoized. After focus(), the subsets of the focus
 // are checked on one labelled arena (solver/labelled_arena.h): a fixpoint each, not a rebuild;
-// a subset of a set found unrealizable there (or of the one named by
-// expect_subsets_of) is first tried by attraction to that set's winning region
-// (solver/superset_winning.h), one backward pass, and solved only when that proves nothing.
-// Idle safeties (explain/idle_guarantees.h) are kept in every check: they change no verdict,
-// and dropping them would only enlarge the arena.
+// once two subsets of the expected set (named by expect_subsets_of, or the last unrealizable
+// one) were realizable, that set is solved exactly and its later subsets are first tried by attraction to its winning
+// region (solver/superset_winning.h), one backward pass, and solved only when that proves nothing. Idle safeties
+// (explain/idle_guarantees.h) are kept in every check: they change no verdict, and dropping them would only enlarge the
+// arena.
 class RealizabilityOracle {
 public:
     RealizabilityOracle(const Gr1Spec& spec, std::vector<GuaranteeRef> groups, SolveOptions options);
@@ -80,7 +80,9 @@ private:
     uint32_t attraction_proofs_ = 0;
     std::vector<bool> universe_;
     std::optional<LabelledArena> labelled_;
-    std::optional<SupersetWinning> superset_;  // on labelled_: a set solved there exactly
+    std::optional<KeptConjuncts> expected_;    // expect_subsets_of's set, on labelled_
+    uint32_t expected_realizable_ = 0;         // its subsets found realizable by solving
+    std::optional<SupersetWinning> superset_;  // expected_, solved exactly
     std::vector<size_t> label_group_;          // per droppable entry (sys_trans, sys_init, sys_goals order): its group
     std::vector<bool> idle_;                   // per group: an idle safety (explain/idle_guarantees.h), always kept
 };

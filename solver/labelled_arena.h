@@ -34,7 +34,12 @@ struct KeptConjuncts {
     std::vector<bool> sys_trans;
     std::vector<bool> sys_init;
     std::vector<bool> sys_goals;
+    friend bool operator==(const KeptConjuncts&, const KeptConjuncts&) = default;
 };
+
+// Does `k` keep a subset of `u`'s safeties and goals, and exactly `u`'s initial conjuncts
+// (so that both have the same starts)?
+bool keeps_within(const KeptConjuncts& k, const KeptConjuncts& u);
 
 class LabelledArena {
 public:

@@ -7,15 +7,6 @@
 
 namespace gr1x {
 
-namespace {
-bool within(const std::vector<bool>& a, const std::vector<bool>& b) {
-    if (a.size() != b.size()) return false;
-    for (size_t k = 0; k < a.size(); ++k)
-        if (a[k] && !b[k]) return false;
-    return true;
-}
-}  // namespace
-
 SupersetWinning::SupersetWinning(const LabelledArena& family, KeptConjuncts u, InitSemantics init)
     : family_(&family), u_(std::move(u)), init_(init), arena_(family.restrict_ids(u_, id_)) {
     const SysFixpoint fp = solve_sys_fixpoint(arena_, SysFixpointOptions{});
@@ -53,9 +44,7 @@ SupersetWinning::SupersetWinning(const LabelledArena& family, KeptConjuncts u, I
     }
 }
 
-bool SupersetWinning::covers(const KeptConjuncts& keep) const {
-    return within(keep.sys_trans, u_.sys_trans) && within(keep.sys_goals, u_.sys_goals) && keep.sys_init == u_.sys_init;
-}
+bool SupersetWinning::covers(const KeptConjuncts& keep) const { return keeps_within(keep, u_); }
 
 std::vector<uint32_t> SupersetWinning::moves_gaining_replies(const KeptConjuncts& keep) const {
     const Arena& b = family_->base();

@@ -25,7 +25,7 @@ public:
     [[nodiscard]] const KeptConjuncts& member() const { return u_; }
     // Is U realizable?
     [[nodiscard]] bool realizable() const { return realizable_; }
-    // Does `keep` keep a subset of U's safeties and goals and exactly U's initial conjuncts?
+    // keeps_within(keep, U)?
     [[nodiscard]] bool covers(const KeptConjuncts& keep) const;
     // True: the member keeping `keep` is realizable. False: not proved (it may still be).
     // Pre: covers(keep).
