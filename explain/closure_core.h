@@ -23,7 +23,7 @@ struct ClosureOutcome {
 // initial conditions take part in the core. Fills e.core (safety, init, goals), e.depth
 // (1), e.sat_calls, e.goal and e.trap_nodes (the nodes on cycles), e.deadlocks (each
 // reachable deadlock with the core's safeties that forbid every reply there, at most
-// options.max_deadlocks) and e.deadlocks_skipped.
+// options.max_deadlocks) and e.unexplained_deadlocks (the rest).
 // The core is then checked without SAT: `oracle` is focused on it and its labelled arena
 // must show that every reply (and start) the core allows at the closed nodes is one the
 // counterstrategy answers. That, with the solver's counterstrategy, makes the core

@@ -41,7 +41,7 @@ void explain_deadlock_cases(const Gr1Spec& spec, const Counterstrategy& cs, cons
         const CounterNode& node = cs.nodes.at(q);
         if (!node.deadlock || !seen.insert({node.state, node.input}).second) continue;
         if (e.deadlocks.size() >= options.max_deadlocks) {
-            ++e.deadlocks_skipped;
+            e.unexplained_deadlocks.push_back(DeadlockCase{node.state, node.input, {}});
             continue;
         }
         const std::string name = "deadlock" + std::to_string(e.deadlocks.size());

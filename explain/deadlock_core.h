@@ -27,7 +27,7 @@ DeadlockMus deadlock_mus(
     const std::function<void(const encoder::Cnf&, const std::vector<encoder::GroupId>&)>& on_core = {});
 
 // The distinct deadlocks among `nodes` of `cs` (at most options.max_deadlocks explained,
-// the rest counted in e.deadlocks_skipped), each with a group-MUS of psi_dead among the
+// the rest listed in e.unexplained_deadlocks), each with a group-MUS of psi_dead among the
 // safety conjuncts `within` (default: all). Appends to e.deadlocks, adds to e.sat_calls.
 void explain_deadlock_cases(const Gr1Spec& spec, const Counterstrategy& cs, const std::vector<uint32_t>& nodes,
                             const std::optional<std::vector<uint32_t>>& within, const ExplainOptions& options,

@@ -28,7 +28,7 @@ struct ExplainOptions {
     uint32_t all_cores = 0;       // when > 0: enumerate up to this many minimal cores
     bool coarse = false;          // also the earlier method's highlighting
     std::string dump_cnf_dir;     // write every SAT query as DIMACS here when not empty
-    uint32_t max_deadlocks = 64;  // distinct deadlocks explained at most (the rest are counted)
+    uint32_t max_deadlocks = 64;  // distinct deadlocks explained at most (the rest are only listed)
 };
 
 // The guarantees an explanation names: system safety conjuncts, initial conditions and
@@ -66,15 +66,15 @@ struct Explanation {
     uint32_t depth = 0;      // the unrolling depth that verified (1 for a closure)
     bool verified = false;   // phi_e -> (core + fixed context) is unrealizable
     uint64_t sat_calls = 0;
-    uint32_t verify_checks = 0;  // realizability checks spent verifying
-    std::vector<DeadlockCase> deadlocks;
-    uint32_t deadlocks_skipped = 0;            // beyond max_deadlocks
-    std::vector<uint32_t> trap_nodes;          // livelock: counterstrategy nodes of the trap explained
-    std::optional<uint32_t> goal;              // the goal that cannot be reached (livelock)
-    std::optional<MinimalCore> minimal;        // --minimize
-    std::optional<CoreEnumeration> all_cores;  // --all-cores
-    std::optional<CoreSet> coarse;             // --coarse
-    std::vector<std::string> notes;            // what was tried and did not work
+    uint32_t verify_checks = 0;                       // realizability checks spent verifying
+    std::vector<DeadlockCase> deadlocks;              // each with the safeties that forbid every reply
+    std::vector<DeadlockCase> unexplained_deadlocks;  // beyond max_deadlocks: state and input, no safety
+    std::vector<uint32_t> trap_nodes;                 // livelock: counterstrategy nodes of the trap explained
+    std::optional<uint32_t> goal;                     // the goal that cannot be reached (livelock)
+    std::optional<MinimalCore> minimal;               // --minimize
+    std::optional<CoreEnumeration> all_cores;         // --all-cores
+    std::optional<CoreSet> coarse;                    // --coarse
+    std::vector<std::string> notes;                   // what was tried and did not work
     ExplainStats stats;
 };
 

@@ -150,6 +150,73 @@ std::string summary(const Gr1Spec& spec, const std::vector<Valuation>& vs, Playe
     return join(parts, "; ");
 }
 
+// "24 situations (pos in 4..15; flag on or off)": `count` distinct situations (inputs for
+// the environment) of `vs`, by what they share.
+std::string summarised(const Gr1Spec& spec, const std::vector<Valuation>& vs, size_t count, Player who) {
+    return std::to_string(count) + (who == Player::Sys ? " situations (" : " inputs (") + summary(spec, vs, who) + ")";
+}
+
+// The distinct situations of one player, in words (sorted) and one valuation each (in the order met).
+struct Situations {
+    std::set<std::string> words;
+    std::vector<Valuation> valuations;
+    void add(const Gr1Spec& spec, const Valuation& v, Player who) {
+        if (words.insert(situation(spec, v, who)).second) valuations.push_back(v);
+    }
+    // The one situation in words, or "in one of 24 situations (...)" / "gives one of 3 inputs (...)".
+    [[nodiscard]] std::string text(const Gr1Spec& spec, Player who) const {
+        if (words.size() == 1) return *words.begin();
+        return (who == Player::Sys ? "in one of " : "gives one of ") + summarised(spec, valuations, words.size(), who);
+    }
+};
+
+// Deadlocks that share what forbids the moves: their situations, counted.
+struct DeadlockGroup {
+    Situations robot, environment;
+    size_t count = 0;
+    void add(const Gr1Spec& spec, const DeadlockCase& d) {
+        robot.add(spec, d.state, Player::Sys);
+        environment.add(spec, d.input, Player::Env);
+        ++count;
+    }
+    // "When the robot is ... and the environment ..., no move satisfies <lines> together.",
+    // after "In 12 deadlocks: " when there are several.
+    [[nodiscard]] std::string sentence(const Gr1Spec& spec, const std::string& lines) const {
+        return (count > 1 ? "In " + std::to_string(count) + " deadlocks: w" : "W") + "hen the robot is " +
+               robot.text(spec, Player::Sys) + " and the environment " + environment.text(spec, Player::Env) +
+               ", no move satisfies " + lines + " together.";
+    }
+};
+
+// Every deadlock in a sentence of its own when there are at most kListedPlaces of them;
+// otherwise one sentence per set of lines that forbid the moves, summarising its
+// situations by what they share, and one for the deadlocks not explained one by one.
+std::vector<std::string> deadlock_witness(const Gr1Spec& spec, const Explanation& e) {
+    std::vector<std::string> out;
+    if (e.deadlocks.size() + e.unexplained_deadlocks.size() <= kListedPlaces) {
+        for (const auto& d : e.deadlocks) {
+            DeadlockGroup one;
+            one.add(spec, d);
+            const std::string sentence = one.sentence(spec, lines_text(lines_of(spec, Part::SysTrans, d.safety)));
+            if (std::find(out.begin(), out.end(), sentence) == out.end()) out.push_back(sentence);
+        }
+        if (!e.unexplained_deadlocks.empty())
+            out.push_back("(" + std::to_string(e.unexplained_deadlocks.size()) + " more deadlocks are not listed)");
+        return out;
+    }
+    std::map<std::vector<uint32_t>, DeadlockGroup> by_lines;
+    for (const auto& d : e.deadlocks) by_lines[lines_of(spec, Part::SysTrans, d.safety)].add(spec, d);
+    for (const auto& [lines, group] : by_lines) out.push_back(group.sentence(spec, lines_text(lines)));
+    if (!e.unexplained_deadlocks.empty()) {
+        DeadlockGroup rest;
+        for (const auto& d : e.unexplained_deadlocks) rest.add(spec, d);
+        out.push_back("No move is legal either in " + std::to_string(rest.count) +
+                      " more deadlocks, not explained one by one: the robot is " + rest.robot.text(spec, Player::Sys) +
+                      " and the environment " + rest.environment.text(spec, Player::Env) + ".");
+    }
+    return out;
+}
+
 std::string fixes_text(const RepairSearch* fixes) {
     return fixes ? "\nHow to fix it: " + repair_list_text(*fixes) : "";
 }
@@ -176,40 +243,30 @@ TrapSituations trap_situations(const Gr1Spec& spec, const Explanation& e) {
     TrapSituations t;
     if (!e.result.counterstrategy) return t;
     const Counterstrategy& cs = *e.result.counterstrategy;
-    std::set<std::string> places, inputs;
+    Situations robot, environment;
     for (const uint32_t q : e.trap_nodes) {
-        if (places.insert(situation(spec, cs.nodes[q].state, Player::Sys)).second) t.robot.push_back(cs.nodes[q].state);
-        if (inputs.insert(situation(spec, cs.nodes[q].input, Player::Env)).second)
-            t.environment.push_back(cs.nodes[q].input);
+        robot.add(spec, cs.nodes[q].state, Player::Sys);
+        environment.add(spec, cs.nodes[q].input, Player::Env);
     }
-    t.places.assign(places.begin(), places.end());
-    t.inputs.assign(inputs.begin(), inputs.end());
+    t.places.assign(robot.words.begin(), robot.words.end());
+    t.inputs.assign(environment.words.begin(), environment.words.end());
+    t.robot = std::move(robot.valuations);
+    t.environment = std::move(environment.valuations);
     return t;
 }
 
 std::vector<std::string> witness(const Gr1Spec& spec, const Explanation& e) {
-    std::vector<std::string> out;
-    for (const auto& d : e.deadlocks) {
-        const std::string sentence = "When the robot is " + situation(spec, d.state, Player::Sys) +
-                                     " and the environment " + situation(spec, d.input, Player::Env) +
-                                     ", no move satisfies " + lines_text(lines_of(spec, Part::SysTrans, d.safety)) +
-                                     " together.";
-        if (std::find(out.begin(), out.end(), sentence) == out.end()) out.push_back(sentence);
-    }
-    if (e.deadlocks_skipped > 0)
-        out.push_back("(" + std::to_string(e.deadlocks_skipped) + " more deadlocks are not listed)");
+    std::vector<std::string> out = deadlock_witness(spec, e);
     if (!e.trap_nodes.empty() && e.result.counterstrategy) {
         const TrapSituations t = trap_situations(spec, e);
         std::string goal;
         if (e.goal) goal = " from reaching '" + spec.part(Part::SysGoals)[*e.goal].provenance.sentence + "'";
-        const std::string places =
-            t.places.size() <= kListedPlaces
-                ? join(t.places, "; ")
-                : "in " + std::to_string(t.places.size()) + " situations (" + summary(spec, t.robot, Player::Sys) + ")";
+        const std::string places = t.places.size() <= kListedPlaces
+                                       ? join(t.places, "; ")
+                                       : "in " + summarised(spec, t.robot, t.places.size(), Player::Sys);
         const std::string inputs = t.inputs.size() <= kListedPlaces
                                        ? join(t.inputs, " or ")
-                                       : "gives " + std::to_string(t.inputs.size()) + " inputs (" +
-                                             summary(spec, t.environment, Player::Env) + ")";
+                                       : "gives " + summarised(spec, t.environment, t.inputs.size(), Player::Env);
         out.push_back("The environment keeps the robot" + goal + ": the robot stays " + places +
                       ", while the environment " + inputs + ".");
     }
@@ -269,6 +326,20 @@ nlohmann::json failure_kind_json(Failure f) {
     return f == Failure::None ? nlohmann::json(nullptr) : nlohmann::json(std::string(failure_name(f)));
 }
 
+nlohmann::json deadlocks_json(const Gr1Spec& spec, const Explanation& e) {
+    nlohmann::json list = nlohmann::json::array();
+    auto add = [&](const DeadlockCase& d, nlohmann::json lines) {
+        list.push_back({{"robot", situation(spec, d.state, Player::Sys)},
+                        {"environment", situation(spec, d.input, Player::Env)},
+                        {"state", valuation_json(spec, d.state, std::nullopt)},
+                        {"input", valuation_json(spec, d.input, Player::Env)},
+                        {"lines", std::move(lines)}});
+    };
+    for (const auto& d : e.deadlocks) add(d, lines_of(spec, Part::SysTrans, d.safety));
+    for (const auto& d : e.unexplained_deadlocks) add(d, nullptr);
+    return list;
+}
+
 nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e, const RepairSearch* fixes) {
     const Diagnosis& d = *e.result.diagnosis;
     auto sentences = [&](const CoreSet& c) {
@@ -310,6 +381,7 @@ nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e, const Repa
             const TrapSituations t = trap_situations(spec, e);
             j["core"]["trap"] = {{"robot", t.places}, {"environment", t.inputs}};
         }
+        if (!e.deadlocks.empty() || !e.unexplained_deadlocks.empty()) j["core"]["deadlocks"] = deadlocks_json(spec, e);
     }
     // A core given as guarantee groups: every group (initial conditions too), with its name when it has one.
     auto group_sentences = [&](const std::vector<GuaranteeRef>& core) {

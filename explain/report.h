@@ -36,6 +36,13 @@ struct TrapSituations {
 };
 TrapSituations trap_situations(const Gr1Spec& spec, const Explanation& e);
 
+// Every deadlock of an explanation, explained ones first: [{robot, environment (in words),
+// state: {name: value} (the current state, both players), input: {env name: value} (the
+// next input), lines: [the user lines that forbid every move] or null when not explained
+// one by one (beyond ExplainOptions::max_deadlocks)}]. The witness lists up to eight and
+// summarises more.
+nlohmann::json deadlocks_json(const Gr1Spec& spec, const Explanation& e);
+
 // The "kind" of a failure in JSON reports: "deadlock", "livelock", or null.
 nlohmann::json failure_kind_json(Failure f);
 

@@ -5,7 +5,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
+#include <regex>
 #include <set>
+#include <sstream>
 
 #include "explain/explanation.h"
 #include "explain/report.h"
@@ -168,6 +171,189 @@ TEST(ExplainCores, ALargeTrapIsSummarisedAndListedInJson) {
     std::set<std::string> expected;
     for (int k = 0; k < 10; ++k) expected.insert("with pos=" + std::to_string(k));
     EXPECT_EQ(robot, expected);
+}
+
+// Two families of deadlocks, each forbidden by its own pair of lines (by hand: from pos
+// 4..9 no flag' is legal when a' >= 2; from pos 10..15 no pos' when b'). Under slugs'
+// semantics every start of the losing input is closed: 24 starts (pos 4..15, flag on or
+// off), each a deadlock at the input the environment picks.
+constexpr const char* kManyDeadlocks =
+    "[INPUT]\na:0...3\nb\n\n[OUTPUT]\npos:0...15\nflag\n\n[SYS_INIT]\npos >= 4\n\n[SYS_TRANS]\n"
+    "pos >= 4 & pos <= 9 & a' >= 2 -> flag'\npos >= 4 & pos <= 9 & a' >= 2 -> !flag'\n"
+    "pos >= 10 & b' -> pos' = 0\npos >= 10 & b' -> pos' = 1\n";
+
+// A valuation from the JSON report's {name: value} (the players' variables it names).
+Valuation from_json(const Gr1Spec& spec, const nlohmann::json& j, Valuation v) {
+    for (size_t k = 0; k < spec.variables.size(); ++k) {
+        const Variable& var = spec.variables[k];
+        if (!j.contains(var.name)) continue;
+        const auto& x = j[var.name];
+        v[k] = x.is_boolean() ? (x.get<bool>() ? 1 : 0) : x.get<int32_t>();
+    }
+    return v;
+}
+
+// Every valuation of `who`'s variables over `base` (integers and booleans only).
+std::vector<Valuation> all_valuations(const Gr1Spec& spec, Player who, const Valuation& base) {
+    std::vector<Valuation> out{base};
+    for (size_t k = 0; k < spec.variables.size(); ++k) {
+        if (spec.variables[k].player != who) continue;
+        std::vector<Valuation> next;
+        for (const Valuation& v : out)
+            for (int32_t x = spec.variables[k].lo; x <= spec.variables[k].hi; ++x) {
+                next.push_back(v);
+                next.back()[k] = x;
+            }
+        out = std::move(next);
+    }
+    return out;
+}
+
+bool all_hold(const Gr1Spec& spec, Part p, const Valuation& cur, const Valuation& next) {
+    for (const auto& c : spec.part(p))
+        if (!holds(c.formula, cur, next)) return false;
+    return true;
+}
+
+// By brute force: the input is legal and no reply of the robot satisfies its safety.
+bool is_deadlock(const Gr1Spec& spec, const Valuation& state, const Valuation& input) {
+    if (!all_hold(spec, Part::EnvTrans, state, input)) return false;
+    for (const Valuation& next : all_valuations(spec, Player::Sys, input))
+        if (all_hold(spec, Part::SysTrans, state, next)) return false;
+    return true;
+}
+
+// The values a summary "pos in 4..9; flag on or off" gives each variable.
+std::map<std::string, std::set<int32_t>> parse_summary(const std::string& summary) {
+    std::map<std::string, std::set<int32_t>> out;
+    std::stringstream parts(summary);
+    std::string part;
+    while (std::getline(parts, part, ';')) {
+        if (part.front() == ' ') part.erase(0, 1);
+        const size_t space = part.find(' ');
+        const std::string name = part.substr(0, space), rest = part.substr(space + 1);
+        auto& values = out[name];
+        if (rest == "on") values = {1};
+        if (rest == "off") values = {0};
+        if (rest == "on or off") values = {0, 1};
+        if (rest.rfind("in ", 0) != 0) continue;
+        std::stringstream ranges(rest.substr(3));
+        std::string range;
+        while (std::getline(ranges, range, ',')) {
+            const size_t dots = range.find("..");
+            const int32_t lo = std::stoi(range.substr(0, dots));
+            const int32_t hi = dots == std::string::npos ? lo : std::stoi(range.substr(dots + 2));
+            for (int32_t x = lo; x <= hi; ++x) values.insert(x);
+        }
+    }
+    return out;
+}
+
+std::vector<uint32_t> parse_lines(const std::string& text) {
+    std::vector<uint32_t> out;
+    std::stringstream xs(text);
+    std::string x;
+    while (std::getline(xs, x, ',')) out.push_back(static_cast<uint32_t>(std::stoul(x)));
+    return out;
+}
+
+// More than eight deadlocks: one sentence per pair of lines, whose summary names exactly
+// the values the robot's variables take in the deadlocks JSON lists for those lines; JSON
+// lists every deadlock, each one by brute force, and their states are exactly the starts.
+TEST(ExplainWitness, ManyDeadlocksAreSummarisedByWhatTheyShareAndListedInJson) {
+    const Gr1Spec spec = parse_spec(kManyDeadlocks, "deadlocks.structuredslugs");
+    const Explanation e = explain(spec, ExplainOptions{});
+    ASSERT_TRUE(e.explained);
+    EXPECT_TRUE(e.verified);
+    const auto j = json_report(spec, e);
+    const auto& list = j["core"]["deadlocks"];
+    ASSERT_TRUE(list.is_array());
+    const Valuation zero(spec.variables.size(), 0);
+    std::set<Valuation> states;
+    std::map<std::vector<uint32_t>, std::vector<Valuation>> by_lines;
+    for (const auto& d : list) {
+        const Valuation state = from_json(spec, d["state"], zero);
+        const Valuation input = from_json(spec, d["input"], state);
+        EXPECT_TRUE(is_deadlock(spec, state, input)) << d.dump();
+        EXPECT_TRUE(states.insert(state).second) << "listed twice: " << d.dump();
+        by_lines[d["lines"].get<std::vector<uint32_t>>()].push_back(state);
+    }
+    std::set<Valuation> starts;
+    for (const Valuation& v : all_valuations(spec, Player::Sys, *states.begin()))
+        if (all_hold(spec, Part::SysInit, v, v)) starts.insert(v);
+    EXPECT_EQ(starts.size(), 24U);
+    EXPECT_EQ(states, starts);
+
+    const auto w = witness(spec, e);
+    const std::regex group(
+        R"(In (\d+) deadlocks: when the robot is in one of (\d+) situations \((.*)\) and the environment .*, )"
+        R"(no move satisfies lines ([0-9, ]+) together\.)");
+    size_t sentences = 0;
+    for (const std::string& sentence : w) {
+        std::smatch m;
+        if (!std::regex_match(sentence, m, group)) continue;
+        ++sentences;
+        const std::vector<uint32_t> lines = parse_lines(m[4].str());
+        ASSERT_TRUE(by_lines.count(lines)) << sentence;
+        const std::vector<Valuation>& listed = by_lines[lines];
+        EXPECT_EQ(std::stoul(m[1].str()), listed.size()) << sentence;
+        for (const auto& [name, values] : parse_summary(m[3].str())) {
+            const std::optional<uint32_t> k = spec.find_variable(name);
+            ASSERT_TRUE(k.has_value()) << name;
+            std::set<int32_t> taken;
+            for (const Valuation& v : listed) taken.insert(v[*k]);
+            EXPECT_EQ(taken, values) << name << " in " << sentence;
+        }
+    }
+    EXPECT_EQ(sentences, 2U) << ::testing::PrintToString(w);
+    EXPECT_EQ(sentences, by_lines.size());
+    // What the summaries say, by hand.
+    const std::string all = ::testing::PrintToString(w);
+    EXPECT_NE(all.find("12 situations (pos in 4..9; flag on or off)"), std::string::npos) << all;
+    EXPECT_NE(all.find("12 situations (pos in 10..15; flag on or off)"), std::string::npos) << all;
+}
+
+// Beyond max_deadlocks the rest are not explained one by one, but JSON still lists them
+// (lines null) and the witness summarises them.
+TEST(ExplainWitness, DeadlocksBeyondTheLimitAreListedWithoutLines) {
+    const Gr1Spec spec = parse_spec(kManyDeadlocks, "deadlocks.structuredslugs");
+    ExplainOptions o;
+    const auto full = json_report(spec, explain(spec, o))["core"]["deadlocks"];
+    o.max_deadlocks = 10;
+    const Explanation e = explain(spec, o);
+    ASSERT_TRUE(e.explained);
+    const auto list = json_report(spec, e)["core"]["deadlocks"];
+    ASSERT_EQ(list.size(), full.size());
+    size_t without_lines = 0;
+    std::set<std::string> a, b;
+    for (const auto& d : list) {
+        without_lines += d["lines"].is_null() ? 1 : 0;
+        a.insert(d["state"].dump() + d["input"].dump());
+    }
+    for (const auto& d : full) b.insert(d["state"].dump() + d["input"].dump());
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(without_lines, full.size() - 10);
+    const auto w = witness(spec, e);
+    const std::string rest = "No move is legal either in " + std::to_string(full.size() - 10) + " more deadlocks";
+    EXPECT_TRUE(std::any_of(w.begin(), w.end(), [&](const std::string& s) { return s.rfind(rest, 0) == 0; }))
+        << ::testing::PrintToString(w);
+}
+
+// At most eight deadlocks: one sentence each, as before (pos 2..3, flag on or off: 4).
+TEST(ExplainWitness, FewDeadlocksAreListedOneByOne) {
+    const Gr1Spec spec = parse_spec(
+        "[INPUT]\na\n\n[OUTPUT]\npos:0...3\nflag\n\n[SYS_INIT]\npos >= 2\n\n[SYS_TRANS]\n"
+        "a' -> flag'\na' -> !flag'\n",
+        "few.structuredslugs");
+    const Explanation e = explain(spec, ExplainOptions{});
+    ASSERT_TRUE(e.explained);
+    const auto w = witness(spec, e);
+    std::set<std::string> expected;
+    for (const char* robot : {"with pos=2", "with pos=3", "with pos=2, flag", "with pos=3, flag"})
+        expected.insert(std::string("When the robot is ") + robot +
+                        " and the environment senses a, no move satisfies lines 12, 13 together.");
+    EXPECT_EQ(std::set<std::string>(w.begin(), w.end()), expected);
+    EXPECT_EQ(json_report(spec, e)["core"]["deadlocks"].size(), 4U);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include "explain/explanation.h"
 #include "explain/html_parts.h"
 #include "explain/repair.h"
+#include "explain/report.h"
 #include "graph/mds_layout.h"
 #include "graph/preventing_cycles.h"
 #include "graph/strategy_graph.h"
@@ -237,6 +238,29 @@ TEST(HtmlReport, DeadlockStepShowsTheRegionTheInputAndTheCollidingSentences) {
         }
     }
     EXPECT_NE(trap.find("deadlock"), std::string::npos);
+}
+
+// More than eight deadlocks (24 by hand: pos 4..15, flag on or off, each closed): the
+// verdict's witness is the text report's, summarised by what they share; the trap still
+// shows every deadlock as a step.
+TEST(HtmlReport, ManyDeadlocksAreSummarisedInTheWitness) {
+    const Gr1Spec spec = parse_spec(
+        "[INPUT]\na:0...3\nb\n\n[OUTPUT]\npos:0...15\nflag\n\n[SYS_INIT]\npos >= 4\n\n[SYS_TRANS]\n"
+        "pos >= 4 & pos <= 9 & a' >= 2 -> flag'\npos >= 4 & pos <= 9 & a' >= 2 -> !flag'\n"
+        "pos >= 10 & b' -> pos' = 0\npos >= 10 & b' -> pos' = 1\n",
+        "deadlocks.structuredslugs");
+    const Explanation e = explain(spec, ExplainOptions{});
+    ASSERT_TRUE(e.explained);
+    const std::string html = html_report(spec, e);
+    const std::string verdict = part_of(html, "verdict");
+    const std::string list = verdict.substr(verdict.find("<ul class=\"witness\">"));
+    std::vector<std::string> items;
+    for (const auto& m : all_matches(list, std::regex("<li>([^<]*)</li>"))) items.push_back(m[1].str());
+    EXPECT_EQ(items, witness(spec, e));
+    EXPECT_NE(list.find("In 12 deadlocks: when the robot is in one of 12 situations (pos in 4..9; flag on or off)"),
+              std::string::npos)
+        << list;
+    EXPECT_EQ(steps_in(html).size(), 24U);
 }
 
 // The keys of each "How to fix it" suggestion in the report, in list order.

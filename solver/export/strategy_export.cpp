@@ -91,21 +91,6 @@ nlohmann::json variables_json(const Gr1Spec& spec) {
     return vars;
 }
 
-nlohmann::json valuation_json(const Gr1Spec& spec, const Valuation& v, std::optional<Player> only) {
-    nlohmann::json j = nlohmann::json::object();
-    for (size_t k = 0; k < spec.variables.size(); ++k) {
-        const Variable& var = spec.variables[k];
-        if (only && var.player != *only) continue;
-        if (var.type == VarType::Boolean)
-            j[var.name] = v[k] != 0;
-        else if (var.type == VarType::Enum)
-            j[var.name] = var.value_name(v[k]);
-        else
-            j[var.name] = v[k];
-    }
-    return j;
-}
-
 [[noreturn]] void bad(const std::string& file, const std::string& what) {
     throw SourceError(SourcePos{file, 0, 0}, "not a gr1x strategy document: " + what);
 }
@@ -181,6 +166,21 @@ std::string dot_escape(const std::string& s) {
 }
 
 }  // namespace
+
+nlohmann::json valuation_json(const Gr1Spec& spec, const Valuation& v, std::optional<Player> only) {
+    nlohmann::json j = nlohmann::json::object();
+    for (size_t k = 0; k < spec.variables.size(); ++k) {
+        const Variable& var = spec.variables[k];
+        if (only && var.player != *only) continue;
+        if (var.type == VarType::Boolean)
+            j[var.name] = v[k] != 0;
+        else if (var.type == VarType::Enum)
+            j[var.name] = var.value_name(v[k]);
+        else
+            j[var.name] = v[k];
+    }
+    return j;
+}
 
 std::string valuation_text(const Gr1Spec& spec, const Valuation& v, std::optional<Player> only) {
     std::string s;

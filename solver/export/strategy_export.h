@@ -30,6 +30,10 @@ Counterstrategy counterstrategy_from_json(const Gr1Spec& spec, const nlohmann::j
 std::string strategy_to_dot(const Gr1Spec& spec, const Strategy& s);
 std::string counterstrategy_to_dot(const Gr1Spec& spec, const Counterstrategy& c);
 
+// {name: value} for a valuation: booleans, integers, enum labels (only the given player's
+// variables when `only`).
+nlohmann::json valuation_json(const Gr1Spec& spec, const Valuation& v, std::optional<Player> only = std::nullopt);
+
 // "name=value, ..." for a valuation (only the given player's variables when `only`).
 std::string valuation_text(const Gr1Spec& spec, const Valuation& v, std::optional<Player> only = std::nullopt);
 
