@@ -8,6 +8,7 @@
 
 #include "explain/html_parts.h"
 #include "explain/html_script.h"
+#include "explain/repair_report.h"
 #include "explain/report.h"
 #include "explain/sentence_words.h"
 #include "graph/preventing_cycles.h"
@@ -360,7 +361,7 @@ std::string fix_html(const Repair& r, size_t index, const html::MapDrawing& m) {
         << "name=\"fix\" value=\"" << index << "\"" << (index == 0 ? " checked" : "") << "> <b>["
         << repair_kind_name(r.kind) << "]</b> " << escape(r.summary) << "</label>\n";
     for (const FileEdit& ed : r.edits)
-        out << "<div class=\"edit\">" << (ed.remove ? "remove line " + std::to_string(ed.line) : "add") << ": <code>"
+        out << "<div class=\"edit\">" << (ed.remove ? "remove " + edit_lines_text(ed) : "add") << ": <code>"
             << escape(ed.text) << "</code></div>\n";
     out << "<div class=\"cost\">cost: " << escape(r.cost)
         << "</div>\n<div class=\"acts\">on the map: " << escape(where_text(r, keys.size(), m.places.size()))

@@ -50,6 +50,9 @@ struct FileEdit {
     std::string text;         // addition: the sentence or formula in the input's syntax; removal: the line
     std::string replacement;  // removal: the line written instead (a weakened guarantee), or empty
     uint32_t last_line = 0;   // removal: the statement's last line (0: `line` alone)
+    // removal: the line as the reports number the spec's sentences when that is not the file
+    // line (LTLMoP: the line inside the Spec block), else 0
+    uint32_t spec_line = 0;
 };
 
 struct Repair {

@@ -17,22 +17,17 @@ nlohmann::json edit_json(const FileEdit& ed) {
                      {"text", ed.text}};
     if (!ed.replacement.empty()) j["with"] = ed.replacement;
     if (ed.last_line > ed.line) j["last_line"] = ed.last_line;
+    if (ed.spec_line > 0) j["spec_line"] = ed.spec_line;
     return j;
-}
-
-// "line 8", "lines 8-9".
-std::string lines_of(const FileEdit& ed) {
-    if (ed.last_line <= ed.line) return "line " + std::to_string(ed.line);
-    return "lines " + std::to_string(ed.line) + "-" + std::to_string(ed.last_line);
 }
 
 void print_repair(std::ostream& out, size_t number, const Repair& r) {
     out << "\n" << number << ". [" << repair_kind_name(r.kind) << "] " << r.summary << "\n";
     for (const FileEdit& ed : r.edits) {
         if (ed.remove && !ed.replacement.empty())
-            out << "   replace " << lines_of(ed) << ": " << ed.text << "\n   with: " << ed.replacement << "\n";
+            out << "   replace " << edit_lines_text(ed) << ": " << ed.text << "\n   with: " << ed.replacement << "\n";
         else if (ed.remove)
-            out << "   remove " << lines_of(ed) << ": " << ed.text << "\n";
+            out << "   remove " << edit_lines_text(ed) << ": " << ed.text << "\n";
         else
             out << "   add (" << part_name(ed.part) << "): " << ed.text << "\n";
     }
@@ -40,6 +35,13 @@ void print_repair(std::ostream& out, size_t number, const Repair& r) {
 }
 
 }  // namespace
+
+std::string edit_lines_text(const FileEdit& ed) {
+    if (ed.spec_line > 0)
+        return "line " + std::to_string(ed.spec_line) + " (line " + std::to_string(ed.line) + " of the file)";
+    if (ed.last_line <= ed.line) return "line " + std::to_string(ed.line);
+    return "lines " + std::to_string(ed.line) + "-" + std::to_string(ed.last_line);
+}
 
 std::string repair_list_text(const RepairSearch& s) {
     std::ostringstream out;

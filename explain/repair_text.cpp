@@ -258,7 +258,7 @@ std::vector<FileEdit> repair_edits(const Gr1Spec& spec, std::string_view text, c
         const uint32_t line = file_line(spec, text, p);
         const std::vector<std::string_view> lines = split_lines(text);
         if (line == 0 || line > lines.size()) return {};
-        FileEdit ed{true, line, c.part, std::string(lines[line - 1]), {}, 0};
+        FileEdit ed{true, line, c.part, std::string(lines[line - 1]), {}, 0, p.pos.line != line ? p.pos.line : 0};
         if (c.kind == RepairKind::WeakenGuarantee) {
             ed.replacement = weakened_line(spec, lines[line - 1], c.situations);
             if (ed.replacement.empty()) return {};
@@ -274,7 +274,7 @@ std::vector<FileEdit> repair_edits(const Gr1Spec& spec, std::string_view text, c
                            : is_spectra(spec) ? spectra_assumption(spec, c.kind, s)
                                               : formula_line(spec, c.kind, s);
         if (line.empty()) return {};
-        out.push_back(FileEdit{false, 0, part, std::move(line), {}, 0});
+        out.push_back(FileEdit{false, 0, part, std::move(line), {}, 0, 0});
     }
     return out;
 }

@@ -13,10 +13,14 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
 
 #include "explain/explanation.h"
 #include "explain/repair_candidates.h"
+#include "explain/repair_report.h"
 #include "explain/repair_text.h"
+#include "explain/report.h"
 #include "spec/load.h"
 #include "spec/slugs/writer.h"
 #include "tests/support/paths.h"
@@ -324,6 +328,55 @@ TEST(Repair, ExplainShowsTheSameSuggestionsAsRepair) {
         g + "explain --quiet --json " + test::source_path("examples/hallway/hallway_patrol.spec"), false);
     EXPECT_EQ(ok.exit_code, 10);
     EXPECT_FALSE(nlohmann::json::parse(ok.output).contains("how_to_fix"));
+}
+
+// LTLMoP numbers the lines of its Spec block; the text report does so everywhere (the marked
+// listing, the summaries) and says the file's line beside it where an edit removes one:
+// "remove line 6 (line 43 of the file): <sentence>". Both are checked against the file.
+TEST(Repair, LtlmopTextNumbersLinesAsTheSpecBlockAndNamesTheFileLine) {
+    size_t edits = 0;
+    for (const char* name :
+         {"hallway/hallway_deadlock.spec", "hallway/hallway_livelock.spec", "apartment/apartment_livelock.spec"}) {
+        const std::string path = test::source_path(std::string("examples/") + name);
+        const std::string file = test::read_text(path);
+        const Gr1Spec spec = load_spec(path);
+        const Explanation e = explain(spec, ExplainOptions{});
+        ASSERT_TRUE(e.explained) << name;
+        RepairOptions o;
+        o.max = 8;
+        const RepairSearch fixes = suggest_repairs(path, file, spec, e, o);
+        const std::string text = text_report(spec, e, false, &fixes);
+        std::map<uint32_t, std::string> listed;  // the marked listing: "  6: sentence" or "* 6: ..."
+        for (const auto& m : marked_lines(spec, e.core)) listed[m.line] = m.text;
+        std::vector<std::string> file_lines;
+        std::stringstream in(file);
+        for (std::string l; std::getline(in, l);) file_lines.push_back(trimmed(l));
+        const std::regex edit(R"((?:remove|replace) line (\d+) \(line (\d+) of the file\): (.*))");
+        const std::regex bare(R"((?:remove|replace) lines? \d+[-:])");
+        const std::regex summary(R"('([^']*)' \(line (\d+)\))");
+        std::stringstream lines(text);
+        for (std::string l; std::getline(lines, l);) {
+            EXPECT_FALSE(std::regex_search(l, bare)) << "a file line without its Spec line: " << l;
+            std::smatch m;
+            if (std::regex_search(l, m, summary)) {
+                EXPECT_EQ(collapsed(listed[static_cast<uint32_t>(std::stoul(m[2].str()))]), collapsed(m[1].str())) << l;
+            }
+            if (!std::regex_search(l, m, edit)) continue;
+            ++edits;
+            const auto spec_line = static_cast<uint32_t>(std::stoul(m[1].str()));
+            const auto file_line = static_cast<uint32_t>(std::stoul(m[2].str()));
+            EXPECT_EQ(collapsed(listed[spec_line]), collapsed(m[3].str())) << l;
+            ASSERT_LE(file_line, file_lines.size()) << l;
+            EXPECT_EQ(collapsed(file_lines[file_line - 1]), collapsed(m[3].str())) << l;
+        }
+        for (const auto& r : repair_json(fixes)["repairs"])
+            for (const auto& ed : r["edits"])
+                if (ed["action"] != "add") {
+                    ASSERT_TRUE(ed.contains("spec_line")) << ed.dump();
+                    EXPECT_EQ(collapsed(listed[ed["spec_line"].get<uint32_t>()]), collapsed(ed["text"])) << ed.dump();
+                }
+    }
+    EXPECT_GT(edits, 0U);
 }
 
 // Spectra input: the project's unrealizable examples get suggestions in Spectra syntax, each
