@@ -105,7 +105,7 @@ std::string situation(const Gr1Spec& spec, const Valuation& v, Player who) {
     return where + (on.empty() ? "" : std::string(where.empty() ? "" : ", ") + "with " + join(on, ", "));
 }
 
-// Up to this many situations of a livelock trap are listed one by one; more are summarised.
+// Up to this many situations of a livelock trap, or deadlocks, are listed one by one; more are summarised.
 constexpr size_t kListedPlaces = 8;
 
 // "0..7, 16..23, 40" for the sorted values of an integer variable.

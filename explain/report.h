@@ -29,7 +29,8 @@ std::vector<std::string> witness(const Gr1Spec& spec, const Explanation& e);
 
 // A livelock trap's distinct situations in words: the robot's places (state, robot part)
 // and the environment's inputs, sorted, and one valuation per distinct situation (in the
-// order met). The witness lists up to eight of each and summarises more; JSON lists all.
+// order met). The witness lists up to eight of each and summarises more; JSON lists all
+// (deadlocks likewise: deadlocks_json below).
 struct TrapSituations {
     std::vector<std::string> places, inputs;
     std::vector<Valuation> robot, environment;
