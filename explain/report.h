@@ -29,12 +29,20 @@ std::vector<std::string> witness(const Gr1Spec& spec, const Explanation& e);
 
 // A livelock trap's distinct situations in words: the robot's places (state, robot part)
 // and the environment's inputs, sorted, and one valuation per distinct situation (in the
-// order met). The witness lists up to eight of each and summarises more; JSON lists all.
+// order met). The witness lists up to eight of each and summarises more; JSON lists all
+// (deadlocks likewise: deadlocks_json below).
 struct TrapSituations {
     std::vector<std::string> places, inputs;
     std::vector<Valuation> robot, environment;
 };
 TrapSituations trap_situations(const Gr1Spec& spec, const Explanation& e);
+
+// Every deadlock of an explanation, explained ones first: [{robot, environment (in words),
+// state: {name: value} (the current state, both players), input: {env name: value} (the
+// next input), lines: [the user lines that forbid every move] or null when not explained
+// one by one (beyond ExplainOptions::max_deadlocks)}]. The witness lists up to eight and
+// summarises more.
+nlohmann::json deadlocks_json(const Gr1Spec& spec, const Explanation& e);
 
 // The "kind" of a failure in JSON reports: "deadlock", "livelock", or null.
 nlohmann::json failure_kind_json(Failure f);
