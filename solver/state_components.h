@@ -12,7 +12,9 @@
 namespace gr1x {
 
 struct StateComponents {
-    std::vector<uint32_t> component;  // by state: its component, 0 .. count-1
+    // By state: its component, 0 .. count-1; an edge between two components goes from the
+    // later-numbered one to the earlier (reverse topological order).
+    std::vector<uint32_t> component;
     uint32_t count = 0;
 };
 

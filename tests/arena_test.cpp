@@ -5,7 +5,8 @@
 // agree with each other), and the fixpoints' regions against the reference solver, with
 // their own invariants (W is closed under the system's choice, E is its complement, the
 // witnesses are moves of their states). Also: dropping the variables that nothing reads
-// in the current state keeps the verdict.
+// in the current state keeps the verdict. And the state graph's strong components
+// (solver/state_components.h) against their definition.
 #include "solver/arena.h"
 
 #include <gtest/gtest.h>
@@ -17,6 +18,7 @@
 
 #include "solver/compiled_formula.h"
 #include "solver/env_fixpoint.h"
+#include "solver/state_components.h"
 #include "solver/sys_fixpoint.h"
 #include "spec/slugs/structured_reader.h"
 #include "tests/support/random_spec.h"
@@ -239,6 +241,44 @@ TEST(Fixpoints, RegionsEqualTheReferenceOnRandomSpecs) {
                     EXPECT_EQ(a.move_state[m], s) << "seed " << seed;
                 }
             }
+        }
+    }
+}
+
+// The state graph's components against their definition: s and t share a component iff each
+// reaches the other (by breadth-first search from every state), the numbers are 0 .. count-1,
+// and an edge between two components goes from the later-numbered to the earlier one
+// (Tarjan's reverse topological order).
+TEST(StateComponents, AreTheMutualReachabilityClassesInReverseTopologicalOrder) {
+    for (uint64_t seed = 1; seed <= kSeeds; ++seed) {
+        const Gr1Spec spec = test::random_spec(seed);
+        const Arena a = build_arena(spec);
+        const StateComponents sc = state_components(a);
+        const uint32_t n = a.num_states();
+        ASSERT_EQ(sc.component.size(), n);
+        std::vector<std::vector<bool>> reaches(n, std::vector<bool>(n, false));
+        for (uint32_t s = 0; s < n; ++s) {
+            std::vector<uint32_t> queue{s};
+            reaches[s][s] = true;
+            for (size_t h = 0; h < queue.size(); ++h)
+                for (uint32_t e = a.edge_begin[a.move_begin[queue[h]]]; e < a.edge_begin[a.move_begin[queue[h] + 1]];
+                     ++e)
+                    if (!reaches[s][a.edge_target[e]]) {
+                        reaches[s][a.edge_target[e]] = true;
+                        queue.push_back(a.edge_target[e]);
+                    }
+        }
+        std::set<uint32_t> numbers(sc.component.begin(), sc.component.end());
+        EXPECT_EQ(numbers.size(), sc.count) << "seed " << seed;
+        if (n > 0) {
+            EXPECT_EQ(*numbers.rbegin(), sc.count - 1) << "seed " << seed;
+        }
+        for (uint32_t s = 0; s < n; ++s) {
+            for (uint32_t t = 0; t < n; ++t)
+                ASSERT_EQ(sc.component[s] == sc.component[t], reaches[s][t] && reaches[t][s])
+                    << "seed " << seed << ": states " << s << ", " << t;
+            for (uint32_t e = a.edge_begin[a.move_begin[s]]; e < a.edge_begin[a.move_begin[s + 1]]; ++e)
+                EXPECT_GE(sc.component[s], sc.component[a.edge_target[e]]) << "seed " << seed;
         }
     }
 }
