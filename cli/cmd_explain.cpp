@@ -99,13 +99,15 @@ Command add_explain(CLI::App& app) {
                 eo.all_cores = o->all_cores;
                 eo.coarse = o->coarse;
                 eo.dump_cnf_dir = o->dump_cnf;
-                const Explanation e = explain(spec, eo);
+                // One account for the explanation, its repair suggestions and its reports.
+                ResourceBudget budget(limits_of(eo.solve));
+                const Explanation e = explain(spec, eo, &budget);
                 const double explained_seconds = seconds_since(start);
                 RepairOptions ro;
                 ro.solve = eo.solve;
                 ro.max = o->fixes;
                 ro.max_candidates = 4 * o->fixes;  // each check costs about one `gr1x check` of the file
-                const std::optional<RepairSearch> fixes = how_to_fix(o->common.file, spec, e, ro);
+                const std::optional<RepairSearch> fixes = how_to_fix(o->common.file, spec, e, ro, &budget);
                 clear_progress(eo.solve);
                 if (o->common.stats) print_stats(std::cerr, explain_stats(e, parse_seconds, explained_seconds, fixes));
                 if (!o->html.empty()) write_file(o->html, html_report(spec, e, {}, fixes ? &*fixes : nullptr));

@@ -75,10 +75,10 @@ constexpr const char* kHelp =
     "'!camera' or 'not camera' (off), or a region name alone. A move that breaks a sentence of the\n"
     "specification is refused, and the sentence is named. 'quit' ends the game.\n";
 
-void print_explanation(const Gr1Spec& spec, const PlayCli& o) {
+void print_explanation(const Gr1Spec& spec, const PlayCli& o, ResourceBudget& budget) {
     ExplainOptions eo;
     eo.solve = solve_options(o.common);
-    const Explanation e = explain(spec, eo);
+    const Explanation e = explain(spec, eo, &budget);
     clear_progress(eo.solve);
     std::cout << "\nWhy (gr1x explain):\n" << text_report(spec, e, isatty(STDOUT_FILENO) != 0);
 }
@@ -109,9 +109,10 @@ int run(const PlayCli& o) {
     if (o.role == "environment") po.role = PlayRole::Environment;
     po.max_turns = o.max_turns;
     po.repeat_limit = std::max<uint32_t>(o.repeats, 2);
+    ResourceBudget budget(limits_of(po.solve));  // the game's machine, then the explanation beside it
     std::optional<PlayEngine> game;
     try {
-        game.emplace(spec, po);
+        game.emplace(spec, po, &budget);
     } catch (const std::invalid_argument& e) {
         throw CLI::ValidationError("--role", e.what());
     }
@@ -122,7 +123,7 @@ int run(const PlayCli& o) {
     }
     if (const auto& end = game->ending()) {
         std::cout << "\n" << ending_text(*end);
-        if (game->role() == PlayRole::Robot) print_explanation(spec, o);
+        if (game->role() == PlayRole::Robot) print_explanation(spec, o, budget);
     }
     return game->realizable() ? kRealizable : kUnrealizable;
 }

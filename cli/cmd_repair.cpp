@@ -61,14 +61,15 @@ Command add_repair(CLI::App& app) {
                     throw CLI::ValidationError("-o", "is the input file; --apply writes a new file");
                 ExplainOptions eo;
                 eo.solve = solve_options(o->common);
-                const Explanation e = explain(spec, eo);
+                ResourceBudget budget(limits_of(eo.solve));  // the explanation, then the checks beside it
+                const Explanation e = explain(spec, eo, &budget);
                 RepairSearch s;
                 if (!e.result.realizable) {
                     RepairOptions ro;
                     ro.solve = eo.solve;
                     ro.max = std::max(o->max, o->apply);
                     s = suggest_repairs(o->common.file, read_text_file(o->common.file, SourcePos{o->common.file, 0, 0}),
-                                        spec, e, ro);
+                                        spec, e, ro, &budget);
                 }
                 clear_progress(eo.solve);
                 if (o->apply > s.repairs.size())

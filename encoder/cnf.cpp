@@ -25,7 +25,27 @@ void Cnf::add_clause(std::vector<Lit> lits, GroupId group, uint32_t step) {
             throw std::logic_error("Cnf::add_clause: literal " + std::to_string(l) + " names no variable");
     if (group != kHard && group >= groups_.size())
         throw std::logic_error("Cnf::add_clause: unknown group " + std::to_string(group));
+    heap_bytes_ += heap_bytes(lits);
     clauses_.push_back(Clause{std::move(lits), group, step});
+    if ((clauses_.size() & 0xfff) == 0) charge();
+}
+
+void Cnf::charge_to(ResourceBudget* budget, std::string what) {
+    what_ = std::move(what);
+    charge_ = MemoryCharge(budget);
+    charge();
+}
+
+void Cnf::charge() {
+    charge_.set(bytes(), [this] {
+        return "while encoding " + what_ + ", after " + std::to_string(clauses_.size()) + " clauses";
+    });
+}
+
+uint64_t Cnf::bytes() const {
+    return clauses_.capacity() * sizeof(Clause) + groups_.capacity() * sizeof(Group) +
+           names_.capacity() * sizeof(std::string) + preferred_.capacity() * sizeof(Lit) + heap_bytes_ +
+           uint64_t{num_vars_} * 24;
 }
 
 std::vector<GroupId> Cnf::all_groups() const {
@@ -44,6 +64,8 @@ std::vector<Lit> Cnf::selectors(std::span<const GroupId> groups) const {
 void Cnf::set_name(Var v, std::string name) {
     if (v <= 0 || static_cast<uint32_t>(v) > num_vars_) throw std::logic_error("Cnf::set_name: no such variable");
     if (names_.size() < static_cast<size_t>(v)) names_.resize(static_cast<size_t>(v));
+    if (name.size() >= sizeof(std::string) / 2)
+        heap_bytes_ += name.capacity() + 1 + 16;  // beyond the short-string buffer
     names_[static_cast<size_t>(v - 1)] = std::move(name);
 }
 

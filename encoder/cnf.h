@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "solver/resource_budget.h"
 #include "spec/gr1_spec.h"
 
 namespace gr1x::encoder {
@@ -66,12 +67,27 @@ public:
     void set_name(Var v, std::string name);
     [[nodiscard]] std::string_view name(Var v) const;
 
+    // From now on the formula's bytes are charged to `budget` as it grows (checked every
+    // few thousand clauses: ResourceLimit "while encoding <what>, after N clauses").
+    void charge_to(ResourceBudget* budget, std::string what);
+    // What the formula is, for the messages of the limits ("the closure query").
+    [[nodiscard]] const std::string& what() const { return what_; }
+    // An estimate of the bytes held: the clause table, each clause's literals with the
+    // allocator's header, the names, and per variable 24 bytes for the tables of the
+    // Encoding that owns the formula (tseitin.h: its atoms and steps).
+    [[nodiscard]] uint64_t bytes() const;
+
 private:
+    void charge();
+
     uint32_t num_vars_ = 0;
     std::vector<Clause> clauses_;
     std::vector<Group> groups_;
     std::vector<std::string> names_;  // index v-1
     std::vector<Lit> preferred_;
+    uint64_t heap_bytes_ = 0;  // the clauses' literals and the names' characters
+    std::string what_ = "a SAT query";
+    MemoryCharge charge_;
 };
 
 }  // namespace gr1x::encoder

@@ -21,10 +21,11 @@ size_t lit_index(Lit l) { return 2 * static_cast<size_t>(var_of(l)) + (l < 0 ? 1
 
 class MusSearch {
 public:
-    MusSearch(const Cnf& cnf, const MusOptions& options)
+    MusSearch(const Cnf& cnf, const MusOptions& options, ResourceBudget* budget)
         : cnf_(cnf),
           options_(options),
-          solver_(make_solver(cnf)),
+          solver_(make_solver(cnf, budget)),
+          charge_(budget),
           in_work_(cnf.groups().size(), 0),
           critical_(cnf.groups().size(), 0),
           fixed_(cnf.num_vars() + 1, 0),
@@ -40,6 +41,7 @@ public:
             if (static_cast<uint32_t>(var_of(l)) <= cnf.num_vars()) fixed_[static_cast<size_t>(var_of(l))] = 1;
         for (const GroupId g : options.groups ? *options.groups : cnf.all_groups()) in_work_.at(g) = 1;
         if (options.model_rotation) index_clauses();
+        charge_tables();
     }
 
     MusResult run() {
@@ -166,6 +168,17 @@ private:
             model_[static_cast<size_t>(v)] = solver_.model_value(v) ? 1 : 0;
     }
 
+    // The search's own tables: per variable, per literal, per group, per case.
+    void charge_tables() {
+        uint64_t b = heap_bytes(in_work_) + heap_bytes(critical_) + heap_bytes(fixed_) + heap_bytes(levels_) +
+                     heap_bytes(group_of_selector_) + heap_bytes(assume_order_) + 2 * (cnf_.num_vars() + uint64_t{1}) +
+                     heap_bytes(occurs_) + heap_bytes(group_clauses_) +
+                     options_.cases.size() * (sizeof(std::vector<GroupId>) + 1);
+        for (const auto& list : occurs_) b += heap_bytes(list);
+        for (const auto& list : group_clauses_) b += heap_bytes(list);
+        charge_.set(b, [this] { return "in the group-MUS of " + cnf_.what() + ", before its first SAT call"; });
+    }
+
     void index_clauses() {
         occurs_.assign(2 * (static_cast<size_t>(cnf_.num_vars()) + 1), {});
         group_clauses_.assign(cnf_.groups().size(), {});
@@ -253,6 +266,7 @@ private:
     const Cnf& cnf_;
     const MusOptions& options_;
     SatSolver solver_;
+    MemoryCharge charge_;  // the tables below
     std::vector<char> in_work_;
     std::vector<char> critical_;
     std::vector<char> fixed_;                           // variables of the extra assumptions: never flipped
@@ -280,6 +294,8 @@ std::vector<uint32_t> removal_levels(const Cnf& cnf, const std::vector<GroupId>&
     return levels;
 }
 
-MusResult group_mus(const Cnf& cnf, const MusOptions& options) { return MusSearch(cnf, options).run(); }
+MusResult group_mus(const Cnf& cnf, const MusOptions& options, ResourceBudget* budget) {
+    return MusSearch(cnf, options, budget).run();
+}
 
 }  // namespace gr1x::encoder

@@ -52,6 +52,7 @@ struct MusResult {
 // `order` get levels 0, 1, ... in turn; then Origin::User, Origin::Generated, Origin::Topology.
 [[nodiscard]] std::vector<uint32_t> removal_levels(const Cnf& cnf, const std::vector<GroupId>& order = {});
 
-[[nodiscard]] MusResult group_mus(const Cnf& cnf, const MusOptions& options = {});
+// Its solver and its own tables are charged to `budget` (if any) while it runs.
+[[nodiscard]] MusResult group_mus(const Cnf& cnf, const MusOptions& options = {}, ResourceBudget* budget = nullptr);
 
 }  // namespace gr1x::encoder

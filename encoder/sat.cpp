@@ -40,6 +40,24 @@ void SatSolver::add_clause(std::span<const Lit> clause) {
     Minisat::vec<Minisat::Lit> ps;
     for (const Lit l : clause) ps.push(to_minisat(*solver_, l));
     solver_->addClause_(ps);
+    if ((++clauses_added_ & 0xfff) == 0) charge();
+}
+
+void SatSolver::charge_to(ResourceBudget* budget, std::string what) {
+    what_ = std::move(what);
+    charge_ = MemoryCharge(budget);
+    charge();
+}
+
+void SatSolver::charge() {
+    charge_.set(bytes(), [this] { return "in " + what_ + ", after " + std::to_string(solve_calls_) + " SAT calls"; });
+}
+
+uint64_t SatSolver::bytes() const {
+    const Minisat::Solver& s = *solver_;
+    const auto clauses = static_cast<uint64_t>(s.nClauses()) + static_cast<uint64_t>(s.nLearnts());
+    const uint64_t words = s.clauses_literals + s.learnts_literals + 2 * clauses;
+    return words * 4 * 3 / 2 + clauses * (4 + 2 * 8 * 3 / 2) + static_cast<uint64_t>(s.nVars()) * 100;
 }
 
 void SatSolver::prefer(Lit l) {
@@ -52,7 +70,20 @@ bool SatSolver::solve(std::span<const Lit> assumptions) {
     Minisat::vec<Minisat::Lit> ps;
     for (const Lit l : assumptions) ps.push(to_minisat(*solver_, l));
     ++solve_calls_;
-    return solver_->solve(ps);
+    if (charge_.budget() == nullptr) return solver_->solve(ps);
+    // In rounds of kConflicts conflicts: a call that finishes within one round searches as
+    // solve() would; a longer one restarts between rounds, keeping what it learnt.
+    constexpr int64_t kConflicts = 1 << 16;
+    Minisat::lbool r = l_Undef;
+    for (;;) {
+        solver_->setConfBudget(kConflicts);
+        r = solver_->solveLimited(ps);
+        if (r != l_Undef) break;
+        charge();
+    }
+    solver_->budgetOff();
+    charge();
+    return r == l_True;
 }
 
 bool SatSolver::model_value(Var v) const {
@@ -78,8 +109,9 @@ void load(SatSolver& solver, const Cnf& cnf) {
     }
 }
 
-SatSolver make_solver(const Cnf& cnf) {
+SatSolver make_solver(const Cnf& cnf, ResourceBudget* budget) {
     SatSolver s;
+    if (budget != nullptr) s.charge_to(budget, "the SAT solver of " + cnf.what());
     // Variables that no clause mentions still get a value in models.
     if (cnf.num_vars() > 0) {
         const Lit last = static_cast<Lit>(cnf.num_vars());

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "encoder/cnf.h"
@@ -40,15 +41,33 @@ public:
 
     [[nodiscard]] uint64_t solve_calls() const { return solve_calls_; }
 
+    // From now on the solver's bytes are charged to `budget`: after every few thousand
+    // clauses added, and during solve() every few thousand conflicts (the learnt clauses
+    // grow), so that a long call also stops at --timeout. ResourceLimit "in <what>, after N
+    // SAT calls".
+    void charge_to(ResourceBudget* budget, std::string what);
+    // An estimate of MiniSat's memory from its own counts (it reports no bytes): each
+    // clause, original or learnt, takes its literals plus a header and an extra word in the
+    // clause region, which grows by half when full; a CRef in its list; two watchers of 8
+    // bytes in lists that also grow by half; each variable about 100 bytes (value, reason
+    // and level, activity, polarity, decision flag, heap entry, trail slot, the two watcher
+    // lists' headers, the model).
+    [[nodiscard]] uint64_t bytes() const;
+
 private:
+    void charge();
+
     std::unique_ptr<Minisat::Solver> solver_;
     uint64_t solve_calls_ = 0;
+    uint64_t clauses_added_ = 0;
+    std::string what_;
+    MemoryCharge charge_;
 };
 
 // Adds every clause of `cnf` to `solver`, a clause of group g as (clause | -selector(g)).
 void load(SatSolver& solver, const Cnf& cnf);
 
-// A solver holding `cnf`, loaded.
-[[nodiscard]] SatSolver make_solver(const Cnf& cnf);
+// A solver holding `cnf`, loaded; charged to `budget` (if any) as "the SAT solver of <cnf.what()>".
+[[nodiscard]] SatSolver make_solver(const Cnf& cnf, ResourceBudget* budget = nullptr);
 
 }  // namespace gr1x::encoder

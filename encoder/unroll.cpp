@@ -36,11 +36,12 @@ Formula system_goal(const Gr1Spec& spec, uint32_t k) {
 }
 
 Unrolling unroll_deadlock(const Gr1Spec& spec, const Valuation& state, const Valuation& input,
-                          const UnrollOptions& options) {
+                          const UnrollOptions& options, ResourceBudget* budget) {
     if (state.size() != spec.variables.size() || input.size() != spec.variables.size())
         throw std::invalid_argument("unroll_deadlock: a valuation does not match the spec's variables");
     Unrolling u{Encoding(spec.variables), {}, 1};
     Encoding& enc = u.encoding;
+    enc.cnf().charge_to(budget, "a deadlock query");
     enc.ensure_step(1);
     enc.fix(state, all_variables(spec.variables), 0);
     enc.fix(input, variables_of(spec.variables, Player::Env), 1);

@@ -30,6 +30,9 @@ struct Unrolling {
     uint32_t depth = 0;                      // the number of moves encoded
 };
 
+// Each unrolling's CNF is charged to `budget` (if any) while it is built and while the
+// Unrolling lives (Cnf::charge_to).
+
 // One group per system safety conjunct (kHard for hard origins), in conjunct order.
 [[nodiscard]] std::vector<GroupId> add_safety_groups(Cnf& cnf, const Gr1Spec& spec, const UnrollOptions& options);
 
@@ -44,6 +47,6 @@ struct Unrolling {
 // system has no legal reply to `input` in `state`; the group-MUS names the safeties that
 // forbid every reply. A model's step-1 valuation (Encoding::decode) is a legal reply.
 [[nodiscard]] Unrolling unroll_deadlock(const Gr1Spec& spec, const Valuation& state, const Valuation& input,
-                                        const UnrollOptions& options = {});
+                                        const UnrollOptions& options = {}, ResourceBudget* budget = nullptr);
 
 }  // namespace gr1x::encoder

@@ -24,6 +24,11 @@ public:
         check();
     }
 
+    void charge_to(ResourceBudget* budget) {
+        cnf().charge_to(budget, "the closure query over " + std::to_string(query_.nodes.size()) + " nodes");
+        charge_ = MemoryCharge(budget);
+    }
+
     ClosureUnrolling build() {
         if (query_.initial_input) {
             out_.init_world = cnf().new_var();
@@ -87,10 +92,23 @@ private:
                 it->second = n;
                 some.push_back(n);
                 add_node(n, node);
+                if ((seen.size() & 0xff) == 0) charge_tables(seen.size());
             }
             out_.node_lit.push_back(it->second);
         }
         cnf().add_clause(std::move(some), kHard, 0);
+    }
+
+    // The builder's own maps: per distinct node its (state, input) key, per residue its key
+    // (std::map nodes of about 48 bytes, vectors with their headers).
+    void charge_tables(size_t nodes) {
+        const uint64_t valuation = 4 * uint64_t{num_vars()} + 16;
+        const uint64_t b = nodes * (48 + 2 * 24 + 2 * valuation + 8) + residues_.size() * (48 + 24 + 16 + 4 * 8 + 4) +
+                           out_.node_lit.capacity() * 4;
+        charge_.set(b, [&] {
+            return "while encoding the closure query, after " + std::to_string(nodes) + " of " +
+                   std::to_string(query_.nodes.size()) + " nodes";
+        });
     }
 
     // The node's safeties, each read with the node's state and input known (only the
@@ -188,19 +206,22 @@ private:
     const UnrollOptions& options_;
     std::vector<uint32_t> env_, sys_;
     ClosureUnrolling out_;
-    std::vector<CompiledFormula> compiled_;  // per SysTrans conjunct
+    std::vector<CompiledFormula> compiled_;                                 // per SysTrans conjunct
     std::map<uint32_t, std::map<int64_t, std::vector<uint32_t>>> guarded_;  // guard slot -> value -> conjuncts
     std::vector<uint32_t> unguarded_;
     std::vector<bool> known_;     // per slot: known at a node (current values, the environment's next)
     std::vector<int32_t> slots_;  // the node being encoded
     std::map<std::vector<int32_t>, Lit> residues_;  // (conjunct, known slots it reads) -> literal
+    MemoryCharge charge_;                           // the maps above, while building
 };
 
 }  // namespace
 
 ClosureUnrolling unroll_closure(const Gr1Spec& spec, const Counterstrategy& cs, const ClosureQuery& query,
-                                const UnrollOptions& options) {
-    return ClosureBuilder(spec, cs, query, options).build();
+                                const UnrollOptions& options, ResourceBudget* budget) {
+    ClosureBuilder b(spec, cs, query, options);
+    b.charge_to(budget);
+    return b.build();
 }
 
 }  // namespace gr1x::encoder

@@ -39,9 +39,9 @@
 namespace gr1x::encoder {
 
 struct ClosureQuery {
-    std::vector<uint32_t> nodes;                // N: counterstrategy node ids, closed under successors
-    std::optional<Valuation> initial_input;     // x0 (full length; the environment part is read); none: no initial world
-    std::vector<uint32_t> initial;              // I: nodes whose states are the starts (x0, y) answered
+    std::vector<uint32_t> nodes;             // N: counterstrategy node ids, closed under successors
+    std::optional<Valuation> initial_input;  // x0 (full length; the environment part is read); none: no initial world
+    std::vector<uint32_t> initial;           // I: nodes whose states are the starts (x0, y) answered
 };
 
 struct ClosureUnrolling {
@@ -53,7 +53,7 @@ struct ClosureUnrolling {
 
 // Throws std::invalid_argument on unknown node ids, a set N that is not closed under
 // successors, an empty N without an initial world, or an initial node whose input is not x0.
-[[nodiscard]] ClosureUnrolling unroll_closure(const Gr1Spec& spec, const Counterstrategy& cs,
-                                              const ClosureQuery& query, const UnrollOptions& options = {});
+[[nodiscard]] ClosureUnrolling unroll_closure(const Gr1Spec& spec, const Counterstrategy& cs, const ClosureQuery& query,
+                                              const UnrollOptions& options = {}, ResourceBudget* budget = nullptr);
 
 }  // namespace gr1x::encoder

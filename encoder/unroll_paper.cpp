@@ -1,17 +1,19 @@
 #include "encoder/unroll_paper.h"
 
 #include <stdexcept>
+#include <string>
 
 namespace gr1x::encoder {
 
 Unrolling unroll_paper(const Gr1Spec& spec, const Counterstrategy& cs, std::span<const uint32_t> cycle, uint32_t goal,
-                       uint32_t depth, const UnrollOptions& options) {
+                       uint32_t depth, const UnrollOptions& options, ResourceBudget* budget) {
     if (cycle.empty()) throw std::invalid_argument("unroll_paper: empty cycle");
     for (const uint32_t q : cycle)
         if (q >= cs.nodes.size()) throw std::invalid_argument("unroll_paper: unknown counterstrategy node");
     const Formula k = system_goal(spec, goal);
     Unrolling u{Encoding(spec.variables), {}, depth};
     Encoding& enc = u.encoding;
+    enc.cnf().charge_to(budget, "the paper's unrolling at depth " + std::to_string(depth));
     enc.ensure_step(depth);
     enc.fix(cs.nodes[cycle[0]].state, all_variables(spec.variables), 0);
     const auto env = variables_of(spec.variables, Player::Env);

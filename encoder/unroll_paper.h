@@ -26,6 +26,7 @@ namespace gr1x::encoder {
 // Throws std::invalid_argument on an empty cycle or an unknown node id, std::out_of_range
 // on an unknown goal.
 [[nodiscard]] Unrolling unroll_paper(const Gr1Spec& spec, const Counterstrategy& cs, std::span<const uint32_t> cycle,
-                                     uint32_t goal, uint32_t depth, const UnrollOptions& options = {});
+                                     uint32_t goal, uint32_t depth, const UnrollOptions& options = {},
+                                     ResourceBudget* budget = nullptr);
 
 }  // namespace gr1x::encoder

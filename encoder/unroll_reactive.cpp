@@ -21,6 +21,10 @@ public:
         check();
     }
 
+    void charge_to(ResourceBudget* budget) {
+        cnf().charge_to(budget, "the reactive unrolling at depth " + std::to_string(d_));
+    }
+
     ReactiveUnrolling build() {
         enc().ensure_step(d_);
         make_variables();
@@ -185,8 +189,10 @@ private:
 }  // namespace
 
 ReactiveUnrolling unroll_reactive(const Gr1Spec& spec, const Counterstrategy& cs, const ReactiveQuery& query,
-                                  const UnrollOptions& options) {
-    return ReactiveBuilder(spec, cs, query, options).build();
+                                  const UnrollOptions& options, ResourceBudget* budget) {
+    ReactiveBuilder b(spec, cs, query, options);
+    b.charge_to(budget);
+    return b.build();
 }
 
 ReactivePlay decode_play(const ReactiveUnrolling& u, const SatSolver& solver) {

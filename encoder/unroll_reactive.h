@@ -71,7 +71,8 @@ struct ReactiveUnrolling {
 // Throws std::invalid_argument on unknown node ids, a start node outside the trap or an
 // empty start set; std::out_of_range on an unknown goal.
 [[nodiscard]] ReactiveUnrolling unroll_reactive(const Gr1Spec& spec, const Counterstrategy& cs,
-                                                const ReactiveQuery& query, const UnrollOptions& options = {});
+                                                const ReactiveQuery& query, const UnrollOptions& options = {},
+                                                ResourceBudget* budget = nullptr);
 
 // A play read from a model of the reactive unrolling: how the robot gets out.
 struct ReactivePlay {

@@ -48,6 +48,7 @@ CoreEnumeration enumerate_cores(RealizabilityOracle& oracle, uint32_t max_cores,
     const size_t n = oracle.groups().size();
     const uint32_t checks_before = oracle.checks();
     encoder::SatSolver map;
+    map.charge_to(oracle.budget(), "the map of the core enumeration");
     CoreEnumeration out;
     while (true) {
         if (!map.solve()) {

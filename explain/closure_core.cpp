@@ -34,9 +34,11 @@ std::vector<uint32_t> smallest_start(const Counterstrategy& cs, const NodeGraph&
 // An input x with theta_e(x) that theta_s allows no start for (env-all-sys-exists: the
 // environment wins at once), by SAT over the initial conditions; none when not found
 // among the first kInputsTried inputs.
-std::optional<Valuation> input_without_start(const Gr1Spec& spec) {
+std::optional<Valuation> input_without_start(const Gr1Spec& spec, ResourceBudget* budget) {
     encoder::Encoding env(spec.variables);
     encoder::Encoding both(spec.variables);
+    env.cnf().charge_to(budget, "the initial inputs");
+    both.cnf().charge_to(budget, "the initial states");
     for (const auto& c : spec.part(Part::EnvInit)) {
         env.add(c.formula, 0);
         both.add(c.formula, 0);
@@ -44,8 +46,8 @@ std::optional<Valuation> input_without_start(const Gr1Spec& spec) {
     for (const auto& c : spec.part(Part::SysInit)) both.add(c.formula, 0);
     env.ensure_step(0);
     both.ensure_step(0);
-    encoder::SatSolver inputs = encoder::make_solver(env.cnf());
-    encoder::SatSolver starts = encoder::make_solver(both.cnf());
+    encoder::SatSolver inputs = encoder::make_solver(env.cnf(), budget);
+    encoder::SatSolver starts = encoder::make_solver(both.cnf(), budget);
     const auto xs = variables_of(spec.variables, Player::Env);
     for (uint32_t k = 0; k < kInputsTried && inputs.solve(); ++k) {
         const Valuation x = env.decode(inputs, 0);
@@ -99,8 +101,13 @@ bool answers_on_arena(const LabelledArena& arena, const KeptConjuncts& k, const 
 }  // namespace
 
 ClosureOutcome explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs, InitSemantics init,
-                                  const ExplainOptions& options, RealizabilityOracle& oracle, Explanation& e) {
+                                  const ExplainOptions& options, RealizabilityOracle& oracle, Explanation& e,
+                                  ResourceBudget* budget) {
     const NodeGraph g = counterstrategy_graph(cs);
+    MemoryCharge graph(budget);
+    graph.set(graph_bytes(g), [&] {
+        return "after building the graph of the counterstrategy's " + std::to_string(cs.nodes.size()) + " nodes";
+    });
     encoder::ClosureQuery query;
     if (init == InitSemantics::All) {
         query.nodes = smallest_start(cs, g);
@@ -110,7 +117,7 @@ ClosureOutcome explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs
         if (!cs.initial.empty()) {
             query.initial_input = cs.nodes[cs.initial.front()].state;
         } else {
-            query.initial_input = input_without_start(spec);
+            query.initial_input = input_without_start(spec, budget);
         }
     }
     if (query.nodes.empty() && !query.initial_input) {
@@ -122,7 +129,7 @@ ClosureOutcome explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs
     // The deadlock witnesses below still name the adjacencies they rely on.
     encoder::UnrollOptions uo;
     uo.hard_origins = {Origin::Topology};
-    const encoder::ClosureUnrolling u = encoder::unroll_closure(spec, cs, query, uo);
+    const encoder::ClosureUnrolling u = encoder::unroll_closure(spec, cs, query, uo, budget);
     const encoder::Cnf& cnf = u.unrolling.encoding.cnf();
     count_query(e, cnf.clauses().size());
     encoder::MusOptions mo;  // the query is one case per node (and the initial world)
@@ -130,7 +137,7 @@ ClosureOutcome explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs
     std::sort(mo.cases.begin(), mo.cases.end());
     mo.cases.erase(std::unique(mo.cases.begin(), mo.cases.end()), mo.cases.end());
     if (u.init_world != 0) mo.cases.push_back(u.init_world);
-    const encoder::MusResult mus = encoder::group_mus(cnf, mo);
+    const encoder::MusResult mus = encoder::group_mus(cnf, mo, budget);
     e.sat_calls += mus.sat_calls;
     e.depth = 1;
     if (!mus.unsat) {
@@ -155,7 +162,7 @@ ClosureOutcome explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs
     std::vector<uint32_t> within = core.safety;
     for (uint32_t c = 0; c < spec.part(Part::SysTrans).size(); ++c)
         if (spec.part(Part::SysTrans)[c].provenance.origin == Origin::Topology) within.push_back(c);
-    explain_deadlock_cases(spec, cs, query.nodes, within, options, e);
+    explain_deadlock_cases(spec, cs, query.nodes, within, options, e, budget);
     e.core = std::move(core);
     ClosureOutcome out{true, false};
     const auto t0 = std::chrono::steady_clock::now();

@@ -28,7 +28,9 @@ struct ClosureOutcome {
 // must show that every reply (and start) the core allows at the closed nodes is one the
 // counterstrategy answers. That, with the solver's counterstrategy, makes the core
 // unrealizable; the oracle records it so (no fixpoint needed).
+// Everything it builds is charged to `budget` (if any).
 ClosureOutcome explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs, InitSemantics init,
-                                  const ExplainOptions& options, RealizabilityOracle& oracle, Explanation& e);
+                                  const ExplainOptions& options, RealizabilityOracle& oracle, Explanation& e,
+                                  ResourceBudget* budget = nullptr);
 
 }  // namespace gr1x

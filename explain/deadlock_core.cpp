@@ -10,11 +10,11 @@
 
 namespace gr1x {
 
-DeadlockMus deadlock_mus(
-    const Gr1Spec& spec, const Valuation& state, const Valuation& input,
-    const std::optional<std::vector<uint32_t>>& within,
-    const std::function<void(const encoder::Cnf&, const std::vector<encoder::GroupId>&)>& on_core) {
-    const encoder::Unrolling u = encoder::unroll_deadlock(spec, state, input);
+DeadlockMus deadlock_mus(const Gr1Spec& spec, const Valuation& state, const Valuation& input,
+                         const std::optional<std::vector<uint32_t>>& within,
+                         const std::function<void(const encoder::Cnf&, const std::vector<encoder::GroupId>&)>& on_core,
+                         ResourceBudget* budget) {
+    const encoder::Unrolling u = encoder::unroll_deadlock(spec, state, input, {}, budget);
     encoder::MusOptions mo;
     if (within) {
         mo.groups.emplace();
@@ -23,7 +23,7 @@ DeadlockMus deadlock_mus(
     }
     DeadlockMus d;
     d.clauses = u.encoding.cnf().clauses().size();
-    const encoder::MusResult mus = encoder::group_mus(u.encoding.cnf(), mo);
+    const encoder::MusResult mus = encoder::group_mus(u.encoding.cnf(), mo, budget);
     d.sat_calls = mus.sat_calls;
     d.unsat = mus.unsat;
     if (!mus.unsat) return d;
@@ -35,7 +35,7 @@ DeadlockMus deadlock_mus(
 
 void explain_deadlock_cases(const Gr1Spec& spec, const Counterstrategy& cs, const std::vector<uint32_t>& nodes,
                             const std::optional<std::vector<uint32_t>>& within, const ExplainOptions& options,
-                            Explanation& e) {
+                            Explanation& e, ResourceBudget* budget) {
     std::set<std::pair<Valuation, Valuation>> seen;
     for (const uint32_t q : nodes) {
         const CounterNode& node = cs.nodes.at(q);
@@ -45,9 +45,16 @@ void explain_deadlock_cases(const Gr1Spec& spec, const Counterstrategy& cs, cons
             continue;
         }
         const std::string name = "deadlock" + std::to_string(e.deadlocks.size());
-        DeadlockMus mus = deadlock_mus(spec, node.state, node.input, within, [&](const auto& cnf, const auto& core) {
-            dump_query(options, cnf, name, core);
-        });
+        DeadlockMus mus = in_phase(
+            [&] {
+                return "deadlock " + std::to_string(e.deadlocks.size() + 1) + " of the explanation, " +
+                       std::to_string(e.sat_calls) + " SAT calls before it";
+            },
+            [&] {
+                return deadlock_mus(
+                    spec, node.state, node.input, within,
+                    [&](const auto& cnf, const auto& core) { dump_query(options, cnf, name, core); }, budget);
+            });
         count_query(e, mus.clauses);
         e.sat_calls += mus.sat_calls;
         if (!mus.unsat) {
@@ -58,10 +65,11 @@ void explain_deadlock_cases(const Gr1Spec& spec, const Counterstrategy& cs, cons
     }
 }
 
-void explain_deadlocks(const Gr1Spec& spec, const Counterstrategy& cs, const ExplainOptions& options, Explanation& e) {
+void explain_deadlocks(const Gr1Spec& spec, const Counterstrategy& cs, const ExplainOptions& options, Explanation& e,
+                       ResourceBudget* budget) {
     std::vector<uint32_t> all_nodes(cs.nodes.size());
     std::iota(all_nodes.begin(), all_nodes.end(), 0U);
-    explain_deadlock_cases(spec, cs, all_nodes, std::nullopt, options, e);
+    explain_deadlock_cases(spec, cs, all_nodes, std::nullopt, options, e, budget);
     std::set<uint32_t> all;
     for (const auto& d : e.deadlocks) all.insert(d.safety.begin(), d.safety.end());
     e.core.safety.assign(all.begin(), all.end());

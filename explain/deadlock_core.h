@@ -24,18 +24,21 @@ struct DeadlockMus {
 DeadlockMus deadlock_mus(
     const Gr1Spec& spec, const Valuation& state, const Valuation& input,
     const std::optional<std::vector<uint32_t>>& within = std::nullopt,
-    const std::function<void(const encoder::Cnf&, const std::vector<encoder::GroupId>&)>& on_core = {});
+    const std::function<void(const encoder::Cnf&, const std::vector<encoder::GroupId>&)>& on_core = {},
+    ResourceBudget* budget = nullptr);
 
 // The distinct deadlocks among `nodes` of `cs` (at most options.max_deadlocks explained,
 // the rest counted in e.deadlocks_skipped), each with a group-MUS of psi_dead among the
 // safety conjuncts `within` (default: all). Appends to e.deadlocks, adds to e.sat_calls.
+// The queries and their solvers are charged to `budget` (if any), one deadlock at a time.
 void explain_deadlock_cases(const Gr1Spec& spec, const Counterstrategy& cs, const std::vector<uint32_t>& nodes,
                             const std::optional<std::vector<uint32_t>>& within, const ExplainOptions& options,
-                            Explanation& e);
+                            Explanation& e, ResourceBudget* budget = nullptr);
 
 // The deadlock method of --unroll reactive or paper: the deadlocks of `cs` (a
 // counterstrategy of the safety game, whose every play ends in a deadlock). Fills
 // e.deadlocks, e.core.safety (the union), e.sat_calls.
-void explain_deadlocks(const Gr1Spec& spec, const Counterstrategy& cs, const ExplainOptions& options, Explanation& e);
+void explain_deadlocks(const Gr1Spec& spec, const Counterstrategy& cs, const ExplainOptions& options, Explanation& e,
+                       ResourceBudget* budget = nullptr);
 
 }  // namespace gr1x

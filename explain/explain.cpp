@@ -76,7 +76,7 @@ MinimalCore trim(RealizabilityOracle& oracle, Explanation& e, bool seed_unrealiz
 // The SAT core of a deadlock or livelock by the chosen method; sets e.method and, for the
 // unrollings (which verify as they deepen), e.verified.
 ClosureOutcome find_sat_core(const Gr1Spec& spec, InitSemantics init, const ExplainOptions& options,
-                             RealizabilityOracle& oracle, Explanation& e) {
+                             RealizabilityOracle& oracle, Explanation& e, ResourceBudget& budget) {
     const Diagnosis& d = *e.result.diagnosis;
     const bool closure = options.unroll == UnrollMethod::Closure;
     if (d.failure == Failure::Deadlock) {
@@ -86,20 +86,20 @@ ClosureOutcome find_sat_core(const Gr1Spec& spec, InitSemantics init, const Expl
         // leads into one.
         const std::optional<Counterstrategy>& cs = e.result.counterstrategy;
         if (!cs) return {};
-        if (closure) return explain_by_closure(spec, *cs, init, options, oracle, e);
-        explain_deadlocks(spec, *cs, options, e);
+        if (closure) return explain_by_closure(spec, *cs, init, options, oracle, e, &budget);
+        explain_deadlocks(spec, *cs, options, e, &budget);
         if (init == InitSemantics::EnvAllSysExists) e.core.init = user_initial_conditions(spec);
         ++e.verify_checks;
-        e.verified = core_is_unrealizable(spec, e.core, options.solve);
+        e.verified = core_is_unrealizable(spec, e.core, options.solve, &budget);
         if (!e.verified) e.notes.push_back("the deadlock sentences alone are realizable: the trap needs more");
         return {};
     }
     if (closure) {
         e.method = "closure";
-        return explain_by_closure(spec, *e.result.counterstrategy, init, options, oracle, e);
+        return explain_by_closure(spec, *e.result.counterstrategy, init, options, oracle, e, &budget);
     }
     e.method = options.unroll == UnrollMethod::Reactive ? "reactive" : "paper";
-    explain_livelock(spec, options, e);
+    explain_livelock(spec, options, e, &budget);
     return {};
 }
 
@@ -110,32 +110,40 @@ void count_query(Explanation& e, uint64_t clauses) {
     e.stats.largest_query = std::max(e.stats.largest_query, clauses);
 }
 
-bool core_is_unrealizable(const Gr1Spec& spec, const CoreSet& core, const SolveOptions& options) {
+bool core_is_unrealizable(const Gr1Spec& spec, const CoreSet& core, const SolveOptions& options,
+                          const ResourceBudget* budget) {
     const auto groups = guarantee_groups(spec, options.init.value_or(spec.init));
-    return !solve(restrict_guarantees(spec, groups, keep_vector(groups, core)), oracle_options(options)).realizable;
+    const Gr1Spec restricted = restrict_guarantees(spec, groups, keep_vector(groups, core));
+    const SolveOptions o = oracle_options(options);
+    return !(budget != nullptr ? solve(restricted, o, *budget) : solve(restricted, o)).realizable;
 }
 
-SolveResult solve_for_explanation(const Gr1Spec& spec, SolveOptions options) {
+SolveResult solve_for_explanation(const Gr1Spec& spec, SolveOptions options, ResourceBudget* budget) {
     options.counterstrategy = true;
     options.diagnose = true;
     options.counterstrategy_for_failure = true;
-    return solve(spec, options);
+    if (budget == nullptr) return solve(spec, options);
+    SolveResult r = solve(spec, options, *budget);
+    if (r.counterstrategy) budget->hold(bytes_of(*r.counterstrategy));
+    return r;
 }
 
-Explanation explain(const Gr1Spec& spec, const ExplainOptions& options) {
+Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, ResourceBudget* outer) {
+    ResourceBudget own(limits_of(options.solve));
+    ResourceBudget& budget = outer != nullptr ? *outer : own;
     Explanation e;
-    e.result = solve_for_explanation(spec, options.solve);
+    e.result = solve_for_explanation(spec, options.solve, &budget);
     if (e.result.realizable) return e;
     const InitSemantics init = options.solve.init.value_or(spec.init);
     if (options.coarse) e.coarse = coarse_core(spec, *e.result.diagnosis);
     // One memo for every realizability question below: later searches reuse earlier answers.
     SolveOptions oo = oracle_options(options.solve);
     oo.init = init;
-    RealizabilityOracle oracle(spec, guarantee_groups(spec, init), oo);
+    RealizabilityOracle oracle(spec, guarantee_groups(spec, init), oo, &budget);
     const std::vector<bool> all(oracle.groups().size(), true);
     oracle.record(all, false);
     auto t0 = std::chrono::steady_clock::now();
-    const ClosureOutcome closure = find_sat_core(spec, init, options, oracle, e);
+    const ClosureOutcome closure = find_sat_core(spec, init, options, oracle, e, budget);
     e.stats.core_seconds = seconds_since(t0) - e.stats.check_seconds;
     e.sat_core = e.core;
     t0 = std::chrono::steady_clock::now();

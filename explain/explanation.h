@@ -81,16 +81,23 @@ struct Explanation {
 // Counts a SAT query of `clauses` clauses in e.stats.
 void count_query(Explanation& e, uint64_t clauses);
 
-Explanation explain(const Gr1Spec& spec, const ExplainOptions& options);
+// Everything it builds (the solve, the counterstrategy's graph, the SAT queries and their
+// solvers, the labelled arena and the realizability checks) is charged to `budget`, a fresh
+// one from options.solve's limits when none is given; when it returns, the explanation's
+// counterstrategy stays held there (what later phases, repair and the reports, run beside).
+// Throws ResourceLimit saying in which phase and how far it got.
+Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, ResourceBudget* budget = nullptr);
 
 // The solve an explanation (and `gr1x play`) starts from: `options` with the diagnosis and,
 // when unrealizable, the counterstrategy against what failed
 // (SolveOptions::counterstrategy_for_failure): for a deadlock the safety game's, every play
-// of which ends in a deadlock.
-SolveResult solve_for_explanation(const Gr1Spec& spec, SolveOptions options);
+// of which ends in a deadlock. With `budget`, solved within it, and the counterstrategy stays
+// held there.
+SolveResult solve_for_explanation(const Gr1Spec& spec, SolveOptions options, ResourceBudget* budget = nullptr);
 
 // Is phi_e -> (the core's guarantees + topology + the initial conditions: all of them
-// under `all`, the core's under env-all-sys-exists) unrealizable?
-bool core_is_unrealizable(const Gr1Spec& spec, const CoreSet& core, const SolveOptions& options);
+// under `all`, the core's under env-all-sys-exists) unrealizable? Solved within `budget` if any.
+bool core_is_unrealizable(const Gr1Spec& spec, const CoreSet& core, const SolveOptions& options,
+                          const ResourceBudget* budget = nullptr);
 
 }  // namespace gr1x

@@ -32,15 +32,40 @@ struct TrapComponent {
     Cycle walk;
 };
 
-std::vector<TrapComponent> find_traps(const Counterstrategy& cs, std::optional<uint32_t> culprit) {
+// The bytes of the traps' node lists and walks.
+uint64_t traps_bytes(const std::vector<TrapComponent>& traps) {
+    uint64_t b = heap_bytes(traps);
+    for (const auto& t : traps) b += heap_bytes(t.nodes) + heap_bytes(t.with_exits) + heap_bytes(t.walk);
+    return b;
+}
+
+// The bytes of the components' node lists, walks and enumerated cycles.
+uint64_t cycles_bytes(const PreventingCycles& pc) {
+    uint64_t b = heap_bytes(pc.components);
+    for (const auto& c : pc.components) {
+        b += heap_bytes(c.nodes) + heap_bytes(c.walk) + heap_bytes(c.cycles) + heap_bytes(c.exits) +
+             heap_bytes(c.deadlock_exits);
+        for (const auto& cycle : c.cycles) b += heap_bytes(cycle);
+    }
+    return b;
+}
+
+std::vector<TrapComponent> find_traps(const Counterstrategy& cs, std::optional<uint32_t> culprit,
+                                      ResourceBudget* budget) {
     std::vector<uint32_t> goals = prevented_goals(cs);
     if (culprit) {
         goals.erase(std::remove(goals.begin(), goals.end(), *culprit), goals.end());
         goals.insert(goals.begin(), *culprit);
     }
     const NodeGraph g = counterstrategy_graph(cs);
+    MemoryCharge graph(budget);
+    graph.set(graph_bytes(g), [&] {
+        return "after building the graph of the counterstrategy's " + std::to_string(cs.nodes.size()) + " nodes";
+    });
     for (const uint32_t k : goals) {
         const PreventingCycles pc = preventing_cycles(cs, g, k);
+        MemoryCharge cycles(budget);
+        cycles.set(cycles_bytes(pc), [&] { return "after finding the cycles that prevent goal " + std::to_string(k); });
         std::vector<TrapComponent> traps;
         for (const size_t t : pc.traps()) {
             const auto& c = pc.components[t];
@@ -56,16 +81,17 @@ std::vector<TrapComponent> find_traps(const Counterstrategy& cs, std::optional<u
 
 // The union of the MUS of every trap at depth d; false when some query was satisfiable.
 bool cores_at(const Gr1Spec& spec, const ExplainOptions& o, const Counterstrategy& cs,
-              const std::vector<TrapComponent>& traps, uint32_t d, std::set<uint32_t>& safety, Explanation& e) {
+              const std::vector<TrapComponent>& traps, uint32_t d, std::set<uint32_t>& safety, Explanation& e,
+              ResourceBudget* budget) {
     for (size_t t = 0; t < traps.size(); ++t) {
         const TrapComponent& trap = traps[t];
         encoder::Unrolling u =
             o.unroll == UnrollMethod::Reactive
-                ? encoder::unroll_reactive(spec, cs, {trap.with_exits, trap.nodes, trap.goal, d}).unrolling
-                : encoder::unroll_paper(spec, cs, trap.walk, trap.goal, d);
+                ? encoder::unroll_reactive(spec, cs, {trap.with_exits, trap.nodes, trap.goal, d}, {}, budget).unrolling
+                : encoder::unroll_paper(spec, cs, trap.walk, trap.goal, d, {}, budget);
         dump_query(o, u.encoding.cnf(), "livelock_trap" + std::to_string(t) + "_depth" + std::to_string(d));
         count_query(e, u.encoding.cnf().clauses().size());
-        const encoder::MusResult mus = encoder::group_mus(u.encoding.cnf());
+        const encoder::MusResult mus = encoder::group_mus(u.encoding.cnf(), {}, budget);
         e.sat_calls += mus.sat_calls;
         if (!mus.unsat) return false;
         for (const uint32_t c : encoder::conjuncts_of(u.encoding.cnf(), mus.core)) safety.insert(c);
@@ -75,10 +101,12 @@ bool cores_at(const Gr1Spec& spec, const ExplainOptions& o, const Counterstrateg
 
 }  // namespace
 
-bool explain_livelock(const Gr1Spec& spec, const ExplainOptions& options, Explanation& e) {
+bool explain_livelock(const Gr1Spec& spec, const ExplainOptions& options, Explanation& e, ResourceBudget* budget) {
     const Counterstrategy& cs = *e.result.counterstrategy;
     const auto& diag = *e.result.diagnosis;
-    const std::vector<TrapComponent> traps = find_traps(cs, diag.culprit_goal);
+    const std::vector<TrapComponent> traps = find_traps(cs, diag.culprit_goal, budget);
+    MemoryCharge traps_charge(budget);
+    traps_charge.set(traps_bytes(traps), [] { return std::string("after finding the traps"); });
     if (traps.empty()) {
         e.notes.push_back("the counterstrategy has no trap (a component of Q_k it never leaves)");
         return false;
@@ -96,13 +124,21 @@ bool explain_livelock(const Gr1Spec& spec, const ExplainOptions& options, Explan
         if (options.solve.progress)  // the core search, on the progress line of long runs
             options.solve.progress(Progress{"core depth " + std::to_string(d), cs.nodes.size(), 0, 0});
         std::set<uint32_t> safety;
-        const bool unsat = cores_at(spec, options, cs, traps, d, safety, e);
+        const bool unsat = in_phase(
+            [&] {
+                return "the livelock unrolling at depth " + std::to_string(d) + ", " + std::to_string(e.sat_calls) +
+                       " SAT calls before it";
+            },
+            [&] { return cores_at(spec, options, cs, traps, d, safety, e, budget); });
         if (!unsat) {
             e.notes.push_back("depth " + std::to_string(d) + ": the unrolling is satisfiable (the robot escapes it)");
         } else {
             CoreSet core{{safety.begin(), safety.end()}, {*e.goal}, initial};
             ++e.verify_checks;
-            if (core_is_unrealizable(spec, core, options.solve)) {
+            const bool unrealizable =
+                in_phase([&] { return "the check of the livelock core found at depth " + std::to_string(d); },
+                         [&] { return core_is_unrealizable(spec, core, options.solve, budget); });
+            if (unrealizable) {
                 e.core = std::move(core);
                 e.depth = d;
                 e.verified = true;

@@ -9,7 +9,9 @@
 namespace gr1x {
 
 // Fills e.core, e.goal, e.depth, e.verified, e.trap_nodes, e.sat_calls; returns whether
-// some depth verified.
-bool explain_livelock(const Gr1Spec& spec, const ExplainOptions& options, Explanation& e);
+// some depth verified. The counterstrategy's graph and cycles, each depth's unrolling and its
+// solver, and the checks are charged to `budget` (if any).
+bool explain_livelock(const Gr1Spec& spec, const ExplainOptions& options, Explanation& e,
+                      ResourceBudget* budget = nullptr);
 
 }  // namespace gr1x

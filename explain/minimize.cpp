@@ -33,8 +33,14 @@ Gr1Spec restrict_guarantees(const Gr1Spec& spec, const std::vector<GuaranteeRef>
     return out;
 }
 
-RealizabilityOracle::RealizabilityOracle(const Gr1Spec& spec, std::vector<GuaranteeRef> groups, SolveOptions options)
-    : spec_(spec), groups_(std::move(groups)), options_(std::move(options)), idle_(groups_.size(), false) {
+RealizabilityOracle::RealizabilityOracle(const Gr1Spec& spec, std::vector<GuaranteeRef> groups, SolveOptions options,
+                                         ResourceBudget* budget)
+    : spec_(spec),
+      groups_(std::move(groups)),
+      options_(std::move(options)),
+      idle_(groups_.size(), false),
+      budget_(budget),
+      labelled_charge_(budget) {
     const std::vector<uint32_t> idle = idle_safeties(spec);
     for (size_t g = 0; g < groups_.size(); ++g)
         idle_[g] = groups_[g].part == Part::SysTrans && std::binary_search(idle.begin(), idle.end(), groups_[g].index);
@@ -64,8 +70,13 @@ bool RealizabilityOracle::realizable(const std::vector<bool>& asked) {
     for (const auto& u : unrealizable_sets_)
         if (subset(u, keep)) return false;
     ++checks_;
+    // A check filters a copy of the labelled arena's base: without room for one beside it,
+    // the labelled arena is dropped and the checks rebuild (each smaller than the base).
+    if (labelled_ && budget_ != nullptr && budget_->room(0) < labelled_->base().bytes()) unfocus();
     const std::optional<KeptConjuncts> k = kept(keep);
-    const bool result = k ? solve_labelled(*k) : solve_directly(keep);
+    const bool result =
+        in_phase([&] { return "realizability check " + std::to_string(checks_) + " of the explanation"; },
+                 [&] { return k ? solve_labelled(*k) : solve_directly(keep); });
     record(keep, result);
     return result;
 }
@@ -75,7 +86,8 @@ bool RealizabilityOracle::solve_labelled(const KeptConjuncts& keep) {
         ++attraction_proofs_;
         return true;
     }
-    if (superset_ && superset_->covers(keep)) return labelled_->realizable(keep, options_.init.value_or(spec_.init));
+    if (superset_ && superset_->covers(keep))
+        return labelled_->realizable(keep, options_.init.value_or(spec_.init), budget_);
     // A set not covered: solved exactly, it covers the next ones when it is unrealizable. A
     // covering one stays even if this one is smaller: its arena is the smaller one (each
     // dropped safety lets the robot move more) and its proofs are as good in deletion.
@@ -109,11 +121,21 @@ std::optional<KeptConjuncts> RealizabilityOracle::kept(const std::vector<bool>& 
 
 bool RealizabilityOracle::solve_directly(const std::vector<bool>& keep) {
     ++arena_builds_;
-    return solve(restrict_guarantees(spec_, groups_, keep), options_).realizable;
+    const Gr1Spec restricted = restrict_guarantees(spec_, groups_, keep);
+    return (budget_ != nullptr ? solve(restricted, options_, *budget_) : solve(restricted, options_)).realizable;
 }
 
 void RealizabilityOracle::record(const std::vector<bool>& keep, bool realizable) {
     (realizable ? realizable_sets_ : unrealizable_sets_).push_back(with_idle(keep));
+    charge();
+}
+
+void RealizabilityOracle::charge() {
+    // Each answer remembered: a vector<bool> of one bit per group, its header and the allocator's.
+    const uint64_t memo = (realizable_sets_.size() + unrealizable_sets_.size()) * (24 + 16 + 8 + groups_.size() / 8);
+    labelled_charge_.set((labelled_ ? labelled_->bytes() : 0) + memo, [this] {
+        return "in the explanation's realizability checks, after " + std::to_string(checks_);
+    });
 }
 
 bool RealizabilityOracle::in_focus(const std::vector<bool>& keep) const { return labelled_ && subset(keep, universe_); }
@@ -121,6 +143,7 @@ bool RealizabilityOracle::in_focus(const std::vector<bool>& keep) const { return
 bool RealizabilityOracle::focus(const std::vector<bool>& asked, uint64_t max_states) {
     superset_.reset();
     labelled_.reset();
+    charge();
     const std::vector<bool> universe = with_idle(asked);
     universe_ = universe;
     label_group_.clear();
@@ -144,12 +167,20 @@ bool RealizabilityOracle::focus(const std::vector<bool>& asked, uint64_t max_sta
         ArenaOptions arena;
         arena.limits = {std::min(max_states, options_.max_states), options_.max_memory_bytes, options_.deadline};
         arena.progress = options_.progress;
-        labelled_.emplace(base, std::move(d), arena);
+        labelled_.emplace(base, std::move(d), arena, budget_);
+        charge();
     } catch (const ResourceLimit&) {
-        label_group_.clear();
+        unfocus();
         return false;
     }
     return true;
+}
+
+void RealizabilityOracle::unfocus() {
+    superset_.reset();
+    labelled_.reset();
+    label_group_.clear();
+    charge();
 }
 
 namespace {

@@ -39,10 +39,12 @@ Gr1Spec restrict_guarantees(const Gr1Spec& spec, const std::vector<GuaranteeRef>
 // expect_subsets_of) is first tried by attraction to that set's winning region
 // (solver/superset_winning.h), one backward pass, and solved only when that proves nothing.
 // Idle safeties (explain/idle_guarantees.h) are kept in every check: they change no verdict,
-// and dropping them would only enlarge the arena.
+// and dropping them would only enlarge the arena. With a budget, each check runs within it
+// (beside what the caller holds there) and the labelled arena stays charged to it while focused.
 class RealizabilityOracle {
 public:
-    RealizabilityOracle(const Gr1Spec& spec, std::vector<GuaranteeRef> groups, SolveOptions options);
+    RealizabilityOracle(const Gr1Spec& spec, std::vector<GuaranteeRef> groups, SolveOptions options,
+                        ResourceBudget* budget = nullptr);
     // Is the spec restricted to `keep` realizable?
     bool realizable(const std::vector<bool>& keep);
     // Records an answer known otherwise (e.g. the whole spec, already solved).
@@ -64,12 +66,15 @@ public:
     [[nodiscard]] uint32_t arena_builds() const { return arena_builds_; }
     [[nodiscard]] const std::vector<GuaranteeRef>& groups() const { return groups_; }
     [[nodiscard]] const SolveOptions& options() const { return options_; }
+    [[nodiscard]] ResourceBudget* budget() const { return budget_; }
 
 private:
     [[nodiscard]] bool in_focus(const std::vector<bool>& keep) const;
     [[nodiscard]] std::vector<bool> with_idle(std::vector<bool> keep) const;
     [[nodiscard]] bool solve_directly(const std::vector<bool>& keep);
     [[nodiscard]] bool solve_labelled(const KeptConjuncts& keep);
+    void charge();
+    void unfocus();
 
     const Gr1Spec& spec_;
     std::vector<GuaranteeRef> groups_;
@@ -83,6 +88,8 @@ private:
     std::optional<SupersetWinning> superset_;  // on labelled_: a set solved there exactly
     std::vector<size_t> label_group_;          // per droppable entry (sys_trans, sys_init, sys_goals order): its group
     std::vector<bool> idle_;                   // per group: an idle safety (explain/idle_guarantees.h), always kept
+    ResourceBudget* budget_;
+    MemoryCharge labelled_charge_;  // the labelled arena and the memo of answers
 };
 
 enum class MinimizeMethod : uint8_t {

@@ -55,10 +55,12 @@ std::vector<Valuation> completions(const Gr1Spec& spec, const Valuation& start, 
 
 }  // namespace
 
-PlayEngine::PlayEngine(Gr1Spec spec, const PlayOptions& options) : spec_(std::move(spec)), options_(options) {
+PlayEngine::PlayEngine(Gr1Spec spec, const PlayOptions& options, ResourceBudget* budget)
+    : spec_(std::move(spec)), options_(options), budget_(budget) {
     SolveOptions so = options.solve;
     so.strategy = true;  // the environment role plays against the controller
-    SolveResult r = solve_for_explanation(spec_, so);
+    SolveResult r = solve_for_explanation(spec_, so, budget);
+    if (budget != nullptr && r.strategy) budget->hold(bytes_of(*r.strategy));
     realizable_ = r.realizable;
     role_ = options.role.value_or(realizable_ ? PlayRole::Environment : PlayRole::Robot);
     if (role_ == PlayRole::Robot && realizable_)
@@ -171,7 +173,9 @@ void PlayEngine::check_end() {
 void PlayEngine::end_deadlock() {
     Ending e{EndKind::Deadlock, {}, {}};
     const CounterNode& n = cs_->nodes[node_];
-    e.colliding = deadlock_mus(spec_, n.state, n.input).safety;
+    e.colliding = in_phase([] { return std::string("the deadlock's query at the end of the game"); },
+                           [&] { return deadlock_mus(spec_, n.state, n.input, std::nullopt, {}, budget_); })
+                      .safety;
     e.lines.push_back("The robot is trapped (deadlock): no move is legal.");
     e.lines.push_back("now:   " + situation_text(spec_, n.state));
     e.lines.push_back("the environment senses: " +

@@ -70,8 +70,10 @@ class PlayEngine {
 public:
     // Solves `spec`; throws std::invalid_argument when `options.role` is not playable (the
     // robot on a realizable spec has no counterstrategy to face, the environment on an
-    // unrealizable one no controller), and ResourceLimit like solve().
-    PlayEngine(Gr1Spec spec, const PlayOptions& options);
+    // unrealizable one no controller), and ResourceLimit like solve(). With `budget` (which
+    // must outlive the engine), the solve and the deadlock's query at the end run within it,
+    // and the machine played against stays held there.
+    PlayEngine(Gr1Spec spec, const PlayOptions& options, ResourceBudget* budget = nullptr);
 
     [[nodiscard]] PlayRole role() const { return role_; }
     [[nodiscard]] bool realizable() const { return realizable_; }
@@ -110,6 +112,7 @@ private:
     bool realizable_ = false;
     bool safety_trap_ = false;  // the counterstrategy of the safety game (every play ends in a deadlock)
     PlayOptions options_;
+    ResourceBudget* budget_;
     std::optional<Counterstrategy> cs_;
     std::optional<Strategy> strategy_;
     uint32_t node_ = 0;

@@ -33,7 +33,8 @@ namespace {
 
 // Is the edited file, read again as `path`, realizable, with assumptions the environment
 // can keep? A file the reader does not accept is not.
-bool repaired(const std::string& path, const std::string& text, const SolveOptions& limits) {
+bool repaired(const std::string& path, const std::string& text, const SolveOptions& limits,
+              const ResourceBudget* budget) {
     Gr1Spec edited;
     try {
         edited = parse_spec(text, path);
@@ -43,15 +44,16 @@ bool repaired(const std::string& path, const std::string& text, const SolveOptio
     SolveOptions o = limits;
     o.diagnose = true;
     o.strategy = o.counterstrategy = false;
-    const SolveResult r = solve(edited, o);
+    const SolveResult r = budget != nullptr ? solve(edited, o, *budget) : solve(edited, o);
     return r.realizable && r.diagnosis && !r.diagnosis->vacuous;
 }
 
 }  // namespace
 
 RepairSearch suggest_repairs(const std::string& path, std::string_view text, const Gr1Spec& spec, const Explanation& e,
-                             const RepairOptions& options) {
+                             const RepairOptions& options, ResourceBudget* budget) {
     check_repairable(spec);
+    MemoryCharge texts(budget);  // the verified repairs' edited files
     const auto start = std::chrono::steady_clock::now();
     RepairSearch out;
     if (e.result.realizable) return out;
@@ -71,19 +73,28 @@ RepairSearch suggest_repairs(const std::string& path, std::string_view text, con
         if (r.edits.empty()) continue;
         r.edited_text = apply_edits(text, spec, r.edits, r.summary);
         ++out.candidates;
-        if (repaired(path, r.edited_text, options.solve))
-            out.repairs.push_back(std::move(r));
-        else
+        const bool ok = in_phase(
+            [&] {
+                return "the check of repair candidate " + std::to_string(out.candidates) + ", " +
+                       std::to_string(out.repairs.size()) + " verified before it";
+            },
+            [&] { return repaired(path, r.edited_text, options.solve, budget); });
+        if (!ok) {
             ++out.rejected;
+            continue;
+        }
+        texts.set(texts.bytes() + r.edited_text.capacity() + 16,
+                  [&] { return "after " + std::to_string(out.repairs.size() + 1) + " verified repair suggestions"; });
+        out.repairs.push_back(std::move(r));
     }
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return out;
 }
 
 std::optional<RepairSearch> how_to_fix(const std::string& path, const Gr1Spec& spec, const Explanation& e,
-                                       const RepairOptions& options) {
+                                       const RepairOptions& options, ResourceBudget* budget) {
     if (e.result.realizable || !repairable(spec) || options.max == 0) return std::nullopt;
-    return suggest_repairs(path, read_text_file(path, SourcePos{path, 0, 0}), spec, e, options);
+    return suggest_repairs(path, read_text_file(path, SourcePos{path, 0, 0}), spec, e, options, budget);
 }
 
 }  // namespace gr1x

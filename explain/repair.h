@@ -83,8 +83,10 @@ struct RepairSearch {
 // .spec or a .structuredslugs file), and `e` explains it as unrealizable.
 // Postcondition: each repair's edited_text, read as the file `path`, is realizable under
 // the same initial semantics, and its environment can keep its assumptions.
+// Each check is solved within `budget` (if any; beside what it holds, e.g. the explanation),
+// and the verified repairs' texts are charged to it.
 RepairSearch suggest_repairs(const std::string& path, std::string_view text, const Gr1Spec& spec, const Explanation& e,
-                             const RepairOptions& options);
+                             const RepairOptions& options, ResourceBudget* budget = nullptr);
 
 // Throws SourceError when repairs cannot be written in this format (slugsin).
 void check_repairable(const Gr1Spec& spec);
@@ -94,6 +96,6 @@ bool repairable(const Gr1Spec& spec);
 // The "How to fix it" part of explain's reports: suggest_repairs on the file `path` (read
 // again), or nothing when the spec is realizable or its format cannot be written.
 std::optional<RepairSearch> how_to_fix(const std::string& path, const Gr1Spec& spec, const Explanation& e,
-                                       const RepairOptions& options);
+                                       const RepairOptions& options, ResourceBudget* budget = nullptr);
 
 }  // namespace gr1x

@@ -58,6 +58,12 @@ NodeGraph counterstrategy_graph(const Counterstrategy& cs) { return build(cs.nod
 
 NodeGraph strategy_graph(const Strategy& strategy) { return build(strategy.nodes, strategy.initial); }
 
+uint64_t graph_bytes(const NodeGraph& g) {
+    constexpr uint64_t kPerVertex = 2 * (24 + 16) + 8;
+    constexpr uint64_t kPerEdge = (16 + 16 + 16) + 2 * 16 * 3 / 2;
+    return boost::num_vertices(g) * kPerVertex + boost::num_edges(g) * kPerEdge;
+}
+
 std::vector<uint32_t> deadlock_nodes(const Counterstrategy& cs) {
     return select(cs.nodes, [](const CounterNode& n) { return n.deadlock; });
 }

@@ -18,6 +18,11 @@ using NodeGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirec
 // Throw std::invalid_argument when a successor or initial node is not a node.
 [[nodiscard]] NodeGraph counterstrategy_graph(const Counterstrategy& cs);
 [[nodiscard]] NodeGraph strategy_graph(const Strategy& strategy);
+// An estimate of the bytes `g` holds, for the memory account: per vertex its two edge
+// vectors (out and in) with their allocations, per edge a node of the edge list (listS:
+// two links, the ends, the allocator's header) and an entry in each of the two vectors,
+// which grow by doubling.
+[[nodiscard]] uint64_t graph_bytes(const NodeGraph& g);
 
 // Counterstrategy nodes whose input leaves the system no legal reply, ascending.
 [[nodiscard]] std::vector<uint32_t> deadlock_nodes(const Counterstrategy& cs);

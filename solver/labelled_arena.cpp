@@ -1,8 +1,10 @@
 #include "solver/labelled_arena.h"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 #include <stdexcept>
+#include <string>
 
 #include "solver/guard_index.h"
 #include "solver/sys_fixpoint.h"
@@ -50,13 +52,16 @@ Bitset reindex(const Bitset& bits, const std::vector<uint32_t>& kept) {
 
 }  // namespace
 
-LabelledArena::LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, const ArenaOptions& options)
+LabelledArena::LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, const ArenaOptions& options,
+                             const ResourceBudget* outer)
     : droppable_(std::move(droppable)), num_goals_(static_cast<uint32_t>(spec.part(Part::SysGoals).size())) {
     for (const uint32_t g : droppable_.sys_goals)
         if (g >= num_goals_) throw std::out_of_range("LabelledArena: unknown system goal");
     const auto trans = compile(spec, Part::SysTrans, droppable_.sys_trans);
     const auto init = compile(spec, Part::SysInit, droppable_.sys_init);
-    base_ = build_arena(without(spec, droppable_), options);
+    ResourceBudget budget =
+        outer != nullptr ? outer->with_max_states(options.limits.max_states) : ResourceBudget(options.limits);
+    base_ = build_arena(without(spec, droppable_), options, budget);
     by_valuation_.resize(base_.num_states());
     for (uint32_t s = 0; s < base_.num_states(); ++s) by_valuation_[s] = s;
     const uint32_t words = base_.codec.words();
@@ -64,7 +69,7 @@ LabelledArena::LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, 
         return packed_less(base_.packed.data() + size_t{a} * words, base_.packed.data() + size_t{b} * words, words);
     });
     label_initial_states(init);
-    label_edges(trans, options.limits);
+    label_edges(trans, budget);
     index_labels(static_cast<uint32_t>(trans.size()));
 }
 
@@ -84,7 +89,7 @@ void LabelledArena::label_initial_states(const std::vector<CompiledFormula>& ini
  | depends on the move: where its guard fails, or its current-state part decides it, the
  | whole state's edges are labelled at once.
  *--------------------------------------------------------------------------------------*/
-void LabelledArena::label_edges(const std::vector<CompiledFormula>& trans, const ResourceLimits& limits) {
+void LabelledArena::label_edges(const std::vector<CompiledFormula>& trans, const ResourceBudget& budget) {
     const Arena& b = base_;
     const uint32_t n = b.num_vars;
     GuardIndex guards;  // at a state only those whose guard holds (and the unguarded) can be violated
@@ -95,7 +100,7 @@ void LabelledArena::label_edges(const std::vector<CompiledFormula>& trans, const
     std::vector<std::pair<uint32_t, uint32_t>> pairs;  // (edge, safety) violations of one state
     std::vector<uint32_t> open;                        // safeties that depend on the move
     label_begin_.assign(size_t{b.num_edges()} + 1, 0);
-    const uint64_t base_bytes = b.bytes() + label_begin_.bytes();
+    const uint64_t base_bytes = by_valuation_.capacity() * 4 + label_begin_.bytes();  // beside the held arena
     for (uint32_t s = 0; s < b.num_states(); ++s) {
         const uint32_t e0 = b.edge_begin[b.move_begin[s]];
         const uint32_t e1 = b.edge_begin[b.move_begin[s + 1]];
@@ -121,9 +126,11 @@ void LabelledArena::label_edges(const std::vector<CompiledFormula>& trans, const
             label_begin_[e] = static_cast<uint32_t>(labels_.size());
             for (; i < pairs.size() && pairs[i].first == e; ++i) labels_.push_back(pairs[i].second);
         }
-        if (base_bytes + labels_.bytes() > limits.max_memory_bytes)
-            throw ResourceLimit("beyond --max-memory " + byte_size(limits.max_memory_bytes) +
-                                " while labelling the arena of the core's checks");
+        if ((s & 0xff) == 0)
+            budget.check(base_bytes + labels_.bytes(), [&] {
+                return "while labelling the arena of the core's checks, after " + std::to_string(s) + " of " +
+                       std::to_string(b.num_states()) + " states";
+            });
     }
     label_begin_[b.num_edges()] = static_cast<uint32_t>(labels_.size());
 }
@@ -339,10 +346,23 @@ Arena LabelledArena::filtered(const KeptConjuncts& keep, bool with_states, std::
     return a;
 }
 
-bool LabelledArena::realizable(const KeptConjuncts& keep, InitSemantics init) const {
+uint64_t LabelledArena::bytes() const {
+    return base_.bytes() + by_valuation_.capacity() * 4 + label_begin_.bytes() + labels_.bytes() +
+           violator_begin_.bytes() + violators_.bytes() + free_begin_.bytes() + free_edges_.bytes() +
+           init_satisfies_.size() * Bitset(base_.num_states()).bytes();
+}
+
+bool LabelledArena::realizable(const KeptConjuncts& keep, InitSemantics init, const ResourceBudget* outer) const {
     std::vector<uint32_t> id;
     const Arena a = filtered(keep, false, id);
+    std::optional<ResourceBudget> budget;
+    if (outer != nullptr) {
+        budget.emplace(*outer);
+        budget->hold(a.bytes());  // the filtered arena, while its fixpoint runs
+        budget->check(0, [] { return std::string("after filtering the labelled arena"); });
+    }
     SysFixpointOptions o;
+    o.budget = budget ? &*budget : nullptr;
     o.keep_going = [&](const Bitset& upper) { return initial_condition_holds(a, upper, init); };
     const SysFixpoint fp = solve_sys_fixpoint(a, o);
     return fp.complete && initial_condition_holds(a, fp.winning, init);

@@ -38,8 +38,11 @@ struct KeptConjuncts {
 
 class LabelledArena {
 public:
-    // Throws ResourceLimit when a limit is reached, std::out_of_range on an unknown index.
-    LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, const ArenaOptions& options);
+    // Throws ResourceLimit when a limit of options.limits (or, with `budget`, of the budget
+    // with those states at most, which counts what its caller holds) is reached,
+    // std::out_of_range on an unknown index.
+    LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, const ArenaOptions& options,
+                  const ResourceBudget* budget = nullptr);
 
     // The arena of the spec keeping, of the droppable conjuncts, exactly those of `keep`
     // (every other conjunct of the spec is kept). Throws std::invalid_argument when `keep`
@@ -49,8 +52,10 @@ public:
     // (kNoState when it is not reachable there) in `id`.
     [[nodiscard]] Arena restrict_ids(const KeptConjuncts& keep, std::vector<uint32_t>& id) const;
     static constexpr uint32_t kNoState = 0xffffffffU;
-    // Is that spec realizable under `init`?
-    [[nodiscard]] bool realizable(const KeptConjuncts& keep, InitSemantics init) const;
+    // Is that spec realizable under `init`? With `budget`, the filtered arena and the fixpoint
+    // are checked against it.
+    [[nodiscard]] bool realizable(const KeptConjuncts& keep, InitSemantics init,
+                                  const ResourceBudget* budget = nullptr) const;
 
     // The successor states that spec allows from `state` when the environment picks the
     // environment part of `input` (full valuations); none when `state` is no state of the
@@ -68,10 +73,12 @@ public:
     }
     // Does base edge `edge` violate none of the kept safeties (flags as KeptConjuncts::sys_trans)?
     [[nodiscard]] bool allowed(const std::vector<bool>& keep, uint32_t edge) const;
+    // The bytes held: the base arena, its index by valuation, the labels and their indices.
+    [[nodiscard]] uint64_t bytes() const;
 
 private:
     void label_initial_states(const std::vector<CompiledFormula>& init);
-    void label_edges(const std::vector<CompiledFormula>& trans, const ResourceLimits& limits);
+    void label_edges(const std::vector<CompiledFormula>& trans, const ResourceBudget& budget);
     void index_labels(uint32_t num_conjuncts);
     // The labelled edges (violating some droppable safety) that violate no kept one, ascending.
     [[nodiscard]] std::vector<uint32_t> extra_edges(const std::vector<bool>& keep) const;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "spec/source_error.h"
 
@@ -59,6 +60,12 @@ public:
     void check_states(uint64_t states, HowFar&& how_far) const {
         if (states > limits_.max_states) states_exceeded(how_far());
     }
+    // The same budget with at most `states` states per arena (a nested phase's own cap).
+    [[nodiscard]] ResourceBudget with_max_states(uint64_t states) const {
+        ResourceBudget b = *this;
+        b.limits_.max_states = states < b.limits_.max_states ? states : b.limits_.max_states;
+        return b;
+    }
 
 private:
     [[noreturn]] void memory_exceeded(uint64_t bytes, const std::string& where) const;
@@ -68,6 +75,68 @@ private:
     ResourceLimits limits_;
     uint64_t held_ = 0;
 };
+
+// The bytes one structure of the current phase holds, counted in a budget while the charge
+// lives and released when it ends: the one way the phases after the arena (the explanation,
+// repair, play) charge what they build. A nested solve takes a copy of the budget (it counts
+// what its caller holds; what the solve itself holds goes with the copy). Without a budget a
+// charge counts nothing.
+class MemoryCharge {
+public:
+    explicit MemoryCharge(ResourceBudget* budget = nullptr) : budget_(budget) {}
+    MemoryCharge(MemoryCharge&& o) noexcept : budget_(o.budget_), bytes_(o.bytes_) { o.bytes_ = 0; }
+    MemoryCharge& operator=(MemoryCharge&& o) noexcept {
+        if (this != &o) {
+            drop();
+            budget_ = o.budget_;
+            bytes_ = o.bytes_;
+            o.bytes_ = 0;
+        }
+        return *this;
+    }
+    MemoryCharge(const MemoryCharge&) = delete;
+    MemoryCharge& operator=(const MemoryCharge&) = delete;
+    ~MemoryCharge() { drop(); }
+
+    // Counts `bytes` (instead of what it counted), then checks the limits (memory and
+    // time): ResourceLimit "... <how_far()>" beyond.
+    template <class HowFar>
+    void set(uint64_t bytes, HowFar&& how_far) {
+        if (budget_ == nullptr) return;
+        budget_->release(bytes_);
+        budget_->hold(bytes);
+        bytes_ = bytes;
+        budget_->check(0, how_far);
+    }
+    [[nodiscard]] uint64_t bytes() const { return bytes_; }
+    [[nodiscard]] ResourceBudget* budget() const { return budget_; }
+
+private:
+    void drop() {
+        if (budget_ != nullptr) budget_->release(bytes_);
+        bytes_ = 0;
+    }
+
+    ResourceBudget* budget_;
+    uint64_t bytes_ = 0;
+};
+
+// The heap bytes a vector of values (not what they own) holds: its capacity and the allocator's header
+// (16 bytes, glibc's malloc).
+template <class T>
+[[nodiscard]] uint64_t heap_bytes(const std::vector<T>& v) {
+    return v.capacity() == 0 ? 0 : v.capacity() * sizeof(T) + 16;
+}
+
+// Runs f(); a ResourceLimit it throws says also in which phase: "<its message> (in <phase()>)".
+template <class Phase, class F>
+decltype(auto) in_phase(Phase&& phase, F&& f) {
+    try {
+        return f();
+    } catch (const ResourceLimit& e) {
+        throw ResourceLimit(std::string(e.what()) + " (in " + phase() + ")");
+    }
+}
 
 // "1.50 MiB", "64.2 MiB", "320 KiB", "12 GiB" (for the messages of the limits).
 std::string byte_size(uint64_t bytes);

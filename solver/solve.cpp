@@ -44,17 +44,25 @@ SolveCounts count(const Arena& a, const Bitset& w, bool exact) {
 
 }  // namespace
 
+ResourceLimits limits_of(const SolveOptions& options) {
+    return ResourceLimits{options.max_states, options.max_memory_bytes, options.deadline};
+}
+
 SolveResult solve(const Gr1Spec& spec, const SolveOptions& options) {
+    return solve(spec, options, ResourceBudget(limits_of(options)));
+}
+
+SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const ResourceBudget& outer) {
     const InitSemantics init = options.init.value_or(spec.init);
     SolveResult result;
     auto t0 = std::chrono::steady_clock::now();
     ArenaOptions ao;
-    ao.limits = ResourceLimits{options.max_states, options.max_memory_bytes, options.deadline};
+    ResourceBudget budget = outer;  // what the caller holds; what this solve holds goes with the copy
+    ao.limits = budget.limits();
     ao.progress = options.progress;
     const bool verdict_only = !options.strategy && !options.counterstrategy && !options.exact_counts;
     ao.drop_unread_variables = options.drop_unread_variables && verdict_only;
     ao.prune_lost_states = options.prune_lost_states && verdict_only;
-    ResourceBudget budget(ao.limits);
     const Arena arena = build_arena(spec, ao, budget);
     result.stats.arena_seconds = seconds_since(t0);
     result.stats.states = arena.num_states();

@@ -78,7 +78,13 @@ struct SolveResult {
     SolveStats stats;
 };
 
+// The limits of `options`.
+ResourceLimits limits_of(const SolveOptions& options);
+
 // Throws ResourceLimit when a limit of `options` is reached.
 SolveResult solve(const Gr1Spec& spec, const SolveOptions& options = {});
+// The same within `budget` (its limits replace those of `options`): what the caller holds
+// there counts, and nothing stays held when it returns (the result is the caller's to charge).
+SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const ResourceBudget& budget);
 
 }  // namespace gr1x

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "solver/resource_budget.h"
+
 namespace gr1x {
 
 // One value per specification variable, in the specification's variable order.
@@ -42,5 +44,18 @@ struct Counterstrategy {
     // one initial input against which every allowed system start loses.
     std::vector<uint32_t> initial;
 };
+
+// The bytes a machine holds (its nodes, their valuations and successor lists), for the
+// memory account of the phases that keep one.
+[[nodiscard]] inline uint64_t bytes_of(const Counterstrategy& cs) {
+    uint64_t b = heap_bytes(cs.nodes) + heap_bytes(cs.initial);
+    for (const CounterNode& n : cs.nodes) b += heap_bytes(n.state) + heap_bytes(n.input) + heap_bytes(n.successors);
+    return b;
+}
+[[nodiscard]] inline uint64_t bytes_of(const Strategy& s) {
+    uint64_t b = heap_bytes(s.nodes) + heap_bytes(s.initial);
+    for (const StrategyNode& n : s.nodes) b += heap_bytes(n.state) + heap_bytes(n.successors);
+    return b;
+}
 
 }  // namespace gr1x

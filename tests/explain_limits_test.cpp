@@ -1,0 +1,125 @@
+// The memory account of the phases after the arena (issue 15): `explain`'s SAT queries,
+// their solvers and group-MUSes and the realizability checks of its core are charged to
+// the same --max-memory as the solve. Each test runs one command at growing limits (x 1.2 from 64 KiB): some limit lets
+// the solve through and stops in the phase named (exit 3, the phase and how far in the
+// message), and every limit that lets the command finish gives the answer of the command
+// without a limit (the account does not change answers).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "tests/support/paths.h"
+
+namespace gr1x {
+namespace {
+
+struct Run {
+    uint64_t limit = 0;
+    test::CommandResult result;
+};
+
+std::string example(const std::string& relative) { return test::source_path("examples/" + relative); }
+
+// The robot grid livelock and deadlock of benchmarks/families/robot_grid.py at 8 x 8.
+std::string grid(const std::string& variant) {
+    const auto dir = std::filesystem::temp_directory_path() / "gr1x_explain_limits_grid";
+    const std::string file = (dir / ("robot_grid_n8_k2_a1_g2_" + variant + ".structuredslugs")).string();
+    if (!std::filesystem::exists(file)) {
+        const auto r =
+            test::run_command("python3 " + test::source_path("benchmarks/families/robot_grid.py") +
+                              " --size 8 --variant " + variant + " --format structuredslugs -o " + dir.string());
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+    }
+    return file;
+}
+
+// `args` at --max-memory 64 KiB, x 1.2, ... up to 16 MiB (stderr only: the answer is not read).
+std::vector<Run> scan(const std::string& args) {
+    std::vector<Run> runs;
+    for (uint64_t limit = 64 << 10; limit <= (16 << 20); limit = limit * 6 / 5)
+        runs.push_back({limit, test::run_command(test::gr1x_binary() + " " + args + " --max-memory " +
+                                                     std::to_string(limit) + " 2>&1 >/dev/null",
+                                                 false)});
+    return runs;
+}
+
+// Every run is exit 3 or `answer`; some exit 3 names `phase`. Returns that run's message.
+std::string stop_in(const std::vector<Run>& runs, const std::string& phase, int answer) {
+    std::string found;
+    for (const Run& r : runs) {
+        EXPECT_TRUE(r.result.exit_code == 3 || r.result.exit_code == answer)
+            << r.limit << " bytes: exit " << r.result.exit_code << "\n"
+            << r.result.output;
+        if (r.result.exit_code == 3 && found.empty() && r.result.output.find(phase) != std::string::npos)
+            found = r.result.output;
+    }
+    EXPECT_FALSE(found.empty()) << "no limit stopped the command in '" << phase << "'";
+    return found;
+}
+
+// What an answer says: explain's core (its sentences, context, topology, whether verified)
+// and verdict; for other commands their whole output. The notes and the counts of checks
+// may differ: a limit may keep the core's checks from sharing one labelled arena.
+std::string answer_of(const std::string& output) {
+    const auto j = nlohmann::json::parse(output, nullptr, false);
+    if (j.is_discarded() || !j.contains("core")) return output;
+    nlohmann::json a;
+    for (const char* key : {"sentences", "context", "topology", "verified", "sat_sentences"}) a[key] = j["core"][key];
+    a["verdict"] = j["verdict"];
+    return a.dump(1);
+}
+
+// The command's answer at the smallest limit that lets it finish, and without a limit.
+void same_answer(const std::vector<Run>& runs, const std::string& args) {
+    for (const Run& r : runs) {
+        if (r.result.exit_code == 3) continue;
+        const auto limited =
+            test::run_command(test::gr1x_binary() + " " + args + " --max-memory " + std::to_string(r.limit), false);
+        const auto unlimited = test::run_command(test::gr1x_binary() + " " + args, false);
+        EXPECT_EQ(limited.exit_code, unlimited.exit_code);
+        EXPECT_EQ(answer_of(limited.output), answer_of(unlimited.output)) << "at " << r.limit << " bytes";
+        return;
+    }
+    ADD_FAILURE() << "no limit let the command finish";
+}
+
+TEST(ExplainLimits, TheReactiveUnrollingItsSolverAndItsMusAreCounted) {
+    const std::string args = "explain --json --unroll reactive --depth 64 " + example("hallway/hallway_livelock.spec");
+    const auto runs = scan(args);
+    const std::string encoding = stop_in(runs, "while encoding the reactive unrolling at depth 64, after", 20);
+    EXPECT_NE(encoding.find("clauses"), std::string::npos) << encoding;
+    const std::string solver = stop_in(runs, "in the SAT solver of the reactive unrolling at depth 64, after", 20);
+    EXPECT_NE(solver.find("SAT calls"), std::string::npos) << solver;
+    stop_in(runs, "in the group-MUS of the reactive unrolling at depth 64", 20);
+    same_answer(runs, args);
+}
+
+TEST(ExplainLimits, TheRealizabilityChecksOfMinimizeAreCounted) {
+    const std::string args = "explain --json --minimize " + grid("livelock");
+    const auto runs = scan(args);
+    const std::string check = stop_in(runs, "(in realizability check ", 20);
+    EXPECT_NE(check.find("of the explanation)"), std::string::npos) << check;
+    same_answer(runs, args);
+}
+
+TEST(ExplainLimits, TheDeadlockExplanationsChecksAreCounted) {
+    const std::string args = "explain --json --fixes 0 " + grid("deadlock");
+    const auto runs = scan(args);
+    stop_in(runs, "(in realizability check ", 20);
+    same_answer(runs, args);
+}
+
+TEST(ExplainLimits, ATimeoutStopsTheDeepeningUnrolling) {
+    // Depth 64 of the grid's trap: the timeout comes while encoding or solving, not after.
+    const auto r = test::run_command(test::gr1x_binary() + " explain --unroll reactive --depth 64 --timeout 0.05 " +
+                                     grid("livelock"));
+    EXPECT_EQ(r.exit_code, 3) << r.output;
+    EXPECT_NE(r.output.find("--timeout 0.05 s reached"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("in a phase that does not stop by itself"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace gr1x
