@@ -33,8 +33,14 @@ Gr1Spec restrict_guarantees(const Gr1Spec& spec, const std::vector<GuaranteeRef>
     return out;
 }
 
-RealizabilityOracle::RealizabilityOracle(const Gr1Spec& spec, std::vector<GuaranteeRef> groups, SolveOptions options)
-    : spec_(spec), groups_(std::move(groups)), options_(std::move(options)), idle_(groups_.size(), false) {
+RealizabilityOracle::RealizabilityOracle(const Gr1Spec& spec, std::vector<GuaranteeRef> groups, SolveOptions options,
+                                         ResourceBudget* budget)
+    : spec_(spec),
+      groups_(std::move(groups)),
+      options_(std::move(options)),
+      idle_(groups_.size(), false),
+      budget_(budget),
+      labelled_charge_(budget) {
     const std::vector<uint32_t> idle = idle_safeties(spec);
     for (size_t g = 0; g < groups_.size(); ++g)
         idle_[g] = groups_[g].part == Part::SysTrans && std::binary_search(idle.begin(), idle.end(), groups_[g].index);
@@ -64,8 +70,13 @@ bool RealizabilityOracle::realizable(const std::vector<bool>& asked) {
     for (const auto& u : unrealizable_sets_)
         if (subset(u, keep)) return false;
     ++checks_;
+    // A check filters a copy of the labelled arena's base: without room for one beside it,
+    // the labelled arena is dropped and the checks rebuild (each smaller than the base).
+    if (labelled_ && budget_ != nullptr && budget_->room(0) < labelled_->base().bytes()) unfocus();
     const std::optional<KeptConjuncts> k = kept(keep);
-    const bool result = k ? solve_labelled(*k) : solve_directly(keep);
+    const bool result =
+        in_phase([&] { return "realizability check " + std::to_string(checks_) + " of the explanation"; },
+                 [&] { return k ? solve_labelled(*k) : solve_directly(keep); });
     record(keep, result);
     return result;
 }
@@ -76,12 +87,14 @@ bool RealizabilityOracle::solve_labelled(const KeptConjuncts& keep) {
         ++attraction_proofs_;
         return true;
     }
-    const bool result = labelled_->realizable(keep, init);
+    const bool result = labelled_->realizable(keep, init, budget_);
     // Solving the expected superset exactly pays once subsets of it turn out realizable
     // (deletion keeping members): after the second such check. An unrealizable set that
     // the solved one does not cover (deletion dropped an initial conjunct) is expected next.
-    if (result && !superset_ && expected_ && keeps_within(keep, *expected_) && ++expected_realizable_ == 2)
+    if (result && !superset_ && expected_ && keeps_within(keep, *expected_) && ++expected_realizable_ == 2) {
         superset_.emplace(*labelled_, *expected_, init);
+        charge();
+    }
     if (!result && !(superset_ && superset_->covers(keep))) {
         superset_.reset();
         expected_ = keep;
@@ -112,11 +125,21 @@ std::optional<KeptConjuncts> RealizabilityOracle::kept(const std::vector<bool>& 
 
 bool RealizabilityOracle::solve_directly(const std::vector<bool>& keep) {
     ++arena_builds_;
-    return solve(restrict_guarantees(spec_, groups_, keep), options_).realizable;
+    const Gr1Spec restricted = restrict_guarantees(spec_, groups_, keep);
+    return (budget_ != nullptr ? solve(restricted, options_, *budget_) : solve(restricted, options_)).realizable;
 }
 
 void RealizabilityOracle::record(const std::vector<bool>& keep, bool realizable) {
     (realizable ? realizable_sets_ : unrealizable_sets_).push_back(with_idle(keep));
+    charge();
+}
+
+void RealizabilityOracle::charge() {
+    // Each answer remembered: a vector<bool> of one bit per group, its header and the allocator's.
+    const uint64_t memo = (realizable_sets_.size() + unrealizable_sets_.size()) * (24 + 16 + 8 + groups_.size() / 8);
+    const uint64_t held = (labelled_ ? labelled_->bytes() : 0) + (superset_ ? superset_->bytes() : 0);
+    labelled_charge_.set(
+        held + memo, [this] { return "in the explanation's realizability checks, after " + std::to_string(checks_); });
 }
 
 bool RealizabilityOracle::in_focus(const std::vector<bool>& keep) const { return labelled_ && subset(keep, universe_); }
@@ -125,6 +148,7 @@ bool RealizabilityOracle::focus(const std::vector<bool>& asked, uint64_t max_sta
     superset_.reset();
     expected_.reset();
     labelled_.reset();
+    charge();
     const std::vector<bool> universe = with_idle(asked);
     universe_ = universe;
     label_group_.clear();
@@ -148,12 +172,21 @@ bool RealizabilityOracle::focus(const std::vector<bool>& asked, uint64_t max_sta
         ArenaOptions arena;
         arena.limits = {std::min(max_states, options_.max_states), options_.max_memory_bytes, options_.deadline};
         arena.progress = options_.progress;
-        labelled_.emplace(base, std::move(d), arena);
+        labelled_.emplace(base, std::move(d), arena, budget_);
+        charge();
     } catch (const ResourceLimit&) {
-        label_group_.clear();
+        unfocus();
         return false;
     }
     return true;
+}
+
+void RealizabilityOracle::unfocus() {
+    superset_.reset();
+    expected_.reset();
+    labelled_.reset();
+    label_group_.clear();
+    charge();
 }
 
 namespace {

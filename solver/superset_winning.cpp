@@ -44,6 +44,11 @@ SupersetWinning::SupersetWinning(const LabelledArena& family, KeptConjuncts u, I
     }
 }
 
+uint64_t SupersetWinning::bytes() const {
+    return arena_.bytes() + 4 * (uint64_t{id_.size()} + open_.size() + group_of_.size()) + winning_.bytes() +
+           replied_.bytes() + open_pred_begin_.bytes() + open_preds_.bytes() + group_missing_.size() / 8;
+}
+
 bool SupersetWinning::covers(const KeptConjuncts& keep) const { return keeps_within(keep, u_); }
 
 std::vector<uint32_t> SupersetWinning::moves_gaining_replies(const KeptConjuncts& keep) const {

@@ -30,6 +30,8 @@ public:
     // True: the member keeping `keep` is realizable. False: not proved (it may still be).
     // Pre: covers(keep).
     [[nodiscard]] bool proves_realizable(const KeptConjuncts& keep) const;
+    // What it holds (U's arena and the attractor's tables).
+    [[nodiscard]] uint64_t bytes() const;
 
 private:
     // The moves of arena_ that `keep` gives a reply into winning_ beyond U's.
