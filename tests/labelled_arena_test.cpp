@@ -17,11 +17,6 @@
 namespace gr1x {
 namespace {
 
-using test::flags_of;
-using test::kept_of;
-using Family = test::GuaranteeFamily;
-constexpr auto family_of = test::guarantee_family;
-
 std::set<Valuation> starts_of(const Arena& a) {
     std::set<Valuation> out;
     for (const uint32_t s : a.init_group_states) out.insert(a.state(s));
@@ -31,13 +26,13 @@ std::set<Valuation> starts_of(const Arena& a) {
 TEST(LabelledArena, EverySubsetIsTheArenaAndTheVerdictOfTheRestrictedSpec) {
     size_t families = 0, subsets = 0, realizable = 0;
     for (uint64_t seed = 1; families < 60 && seed < 5000; ++seed) {
-        const Family f = family_of(test::random_spec(seed, {}));
+        const test::GuaranteeFamily f = test::guarantee_family(test::random_spec(seed, {}));
         if (f.groups.empty() || f.groups.size() > 6) continue;
         ++families;
         const LabelledArena labelled(f.spec, f.droppable, ArenaOptions{});
         for (uint32_t bits = 0; bits < (1U << f.groups.size()); ++bits) {
-            const std::vector<bool> keep = flags_of(f, bits);
-            const KeptConjuncts k = kept_of(f, bits);
+            const std::vector<bool> keep = test::flags_of(f, bits);
+            const KeptConjuncts k = test::kept_of(f, bits);
             const Gr1Spec restricted = restrict_guarantees(f.spec, f.groups, keep);
             const Arena direct = build_arena(restricted, ArenaOptions{});
             const Arena filtered = labelled.restrict(k);
@@ -69,7 +64,7 @@ TEST(LabelledArena, EverySubsetIsTheArenaAndTheVerdictOfTheRestrictedSpec) {
 }
 
 TEST(LabelledArena, RejectsFlagsThatDoNotMatch) {
-    const Family f = family_of(test::random_spec(3, {}));
+    const test::GuaranteeFamily f = test::guarantee_family(test::random_spec(3, {}));
     const LabelledArena labelled(f.spec, f.droppable, ArenaOptions{});
     KeptConjuncts k;
     k.sys_trans.assign(f.droppable.sys_trans.size() + 1, true);
@@ -82,7 +77,7 @@ TEST(LabelledArena, RejectsFlagsThatDoNotMatch) {
 }
 
 TEST(LabelledArena, ALimitStopsTheBuild) {
-    const Family f = family_of(test::random_spec(5, {}));
+    const test::GuaranteeFamily f = test::guarantee_family(test::random_spec(5, {}));
     EXPECT_THROW(LabelledArena(f.spec, f.droppable, ArenaOptions{ResourceLimits{1, 1ULL << 30, {}}, {}}),
                  ResourceLimit);
 }

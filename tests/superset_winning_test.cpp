@@ -15,12 +15,7 @@
 namespace gr1x {
 namespace {
 
-using test::flags_of;
-using test::kept_of;
-using Family = test::GuaranteeFamily;
-constexpr auto family_of = test::guarantee_family;
-
-uint32_t init_bits(const Family& f) {
+uint32_t init_bits(const test::GuaranteeFamily& f) {
     uint32_t out = 0;
     for (size_t g = 0; g < f.groups.size(); ++g)
         if (f.groups[g].part == Part::SysInit) out |= 1U << g;
@@ -30,22 +25,22 @@ uint32_t init_bits(const Family& f) {
 TEST(SupersetWinning, ProvesOnlyRealizableMembers) {
     size_t families = 0, pairs = 0, proofs = 0, attracted = 0, realizable_unproved = 0;
     for (uint64_t seed = 1; families < 200 && seed < 50000; ++seed) {
-        const Family f = family_of(test::random_spec(seed, {}));
+        const test::GuaranteeFamily f = test::guarantee_family(test::random_spec(seed, {}));
         if (f.groups.empty() || f.groups.size() > 6) continue;
         ++families;
         const LabelledArena labelled(f.spec, f.droppable, ArenaOptions{});
         const uint32_t all = (1U << f.groups.size()) - 1;
         std::vector<test::ReferenceResult> ref;
         for (uint32_t bits = 0; bits <= all; ++bits)
-            ref.push_back(test::reference_solve(restrict_guarantees(f.spec, f.groups, flags_of(f, bits))));
+            ref.push_back(test::reference_solve(restrict_guarantees(f.spec, f.groups, test::flags_of(f, bits))));
         for (const InitSemantics init : {InitSemantics::All, InitSemantics::EnvAllSysExists}) {
             for (uint32_t u = 0; u <= all; ++u) {
-                const SupersetWinning solved(labelled, kept_of(f, u), init);
+                const SupersetWinning solved(labelled, test::kept_of(f, u), init);
                 ASSERT_EQ(solved.realizable(), ref[u].realizable(init)) << "seed " << seed << " set " << u;
                 // Every subset of u with u's initial conjuncts.
                 for (uint32_t sub = u;; sub = (sub - 1) & u) {
                     const uint32_t keep = sub | (u & init_bits(f));
-                    const KeptConjuncts k = kept_of(f, keep);
+                    const KeptConjuncts k = test::kept_of(f, keep);
                     ASSERT_TRUE(solved.covers(k));
                     ++pairs;
                     if (solved.proves_realizable(k)) {
@@ -67,16 +62,16 @@ TEST(SupersetWinning, ProvesOnlyRealizableMembers) {
     // and not every realizable subset is proved (the proof is incomplete by design).
     EXPECT_GT(attracted, 500U);
     EXPECT_GT(realizable_unproved, 0U);
-    std::cout << pairs << " pairs, " << proofs << " proofs (" << attracted << " by attraction), "
-              << realizable_unproved << " realizable not proved\n";
+    std::cout << pairs << " pairs, " << proofs << " proofs (" << attracted << " by attraction), " << realizable_unproved
+              << " realizable not proved\n";
 }
 
 TEST(SupersetWinning, CoversOnlySubsetsWithTheSameInitialConjuncts) {
     for (uint64_t seed = 1; seed < 5000; ++seed) {
-        const Family f = family_of(test::random_spec(seed, {}));
+        const test::GuaranteeFamily f = test::guarantee_family(test::random_spec(seed, {}));
         if (f.droppable.sys_trans.empty() || f.droppable.sys_init.empty()) continue;
         const LabelledArena labelled(f.spec, f.droppable, ArenaOptions{});
-        KeptConjuncts u = kept_of(f, 0);
+        KeptConjuncts u = test::kept_of(f, 0);
         const SupersetWinning none(labelled, u, InitSemantics::All);
         KeptConjuncts more = u;
         more.sys_trans[0] = true;
