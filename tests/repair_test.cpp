@@ -369,7 +369,8 @@ TEST(Repair, LtlmopTextNumbersLinesAsTheSpecBlockAndNamesTheFileLine) {
             ASSERT_LE(file_line, file_lines.size()) << l;
             EXPECT_EQ(collapsed(file_lines[file_line - 1]), collapsed(m[3].str())) << l;
         }
-        for (const auto& r : repair_json(fixes)["repairs"])
+        const nlohmann::json report = repair_json(fixes);  // held: the loop reads into it
+        for (const auto& r : report["repairs"])
             for (const auto& ed : r["edits"])
                 if (ed["action"] != "add") {
                     ASSERT_TRUE(ed.contains("spec_line")) << ed.dump();
