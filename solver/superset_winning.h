@@ -2,7 +2,7 @@
 // guarantees than one solved member U: dropping a guarantee never hurts the robot, so U's
 // winning region stays winning, and a member is realizable when the robot can force each
 // of its starts into that region with the moves the member allows (the moves of U plus the
-// replies only the dropped safeties forbade). One backward attractor pass over U's arena,
+// replies into that region that only the dropped safeties forbade). One backward attractor pass over U's arena,
 // no rebuild: the cheap necessity test of core minimization, where almost every check of
 // a large core is realizable.
 #pragma once
@@ -46,7 +46,7 @@ private:
     Bitset replied_;              // per move of arena_: some successor in winning_
     std::vector<uint32_t> open_;  // per state of arena_: its moves without such a successor
     // Per state of arena_, the moves without such a successor that have an edge into it
-    // (CSR): the attractor's predecessors, without the moves of winning states.
+    // (CSR): the attractor's predecessors, without the moves already replied.
     PodVector<uint32_t> open_pred_begin_, open_preds_;
     // Per state of arena_: its initial group (Arena::init_group_begin), or kNoState.
     std::vector<uint32_t> group_of_;
