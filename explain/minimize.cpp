@@ -145,10 +145,7 @@ void RealizabilityOracle::charge() {
 bool RealizabilityOracle::in_focus(const std::vector<bool>& keep) const { return labelled_ && subset(keep, universe_); }
 
 bool RealizabilityOracle::focus(const std::vector<bool>& asked, uint64_t max_states) {
-    superset_.reset();
-    expected_.reset();
-    labelled_.reset();
-    charge();
+    unfocus();
     const std::vector<bool> universe = with_idle(asked);
     universe_ = universe;
     label_group_.clear();
