@@ -50,14 +50,6 @@ RealizabilityOracle::RealizabilityOracle(const Gr1Spec& spec, std::vector<Guaran
     options_.exact_counts = false;
 }
 
-namespace {
-bool subset(const std::vector<bool>& a, const std::vector<bool>& b) {
-    for (size_t k = 0; k < a.size(); ++k)
-        if (a[k] && !b[k]) return false;
-    return true;
-}
-}  // namespace
-
 std::vector<bool> RealizabilityOracle::with_idle(std::vector<bool> keep) const {
     for (size_t g = 0; g < keep.size() && g < idle_.size(); ++g) keep[g] = keep[g] || idle_[g];
     return keep;
@@ -66,9 +58,9 @@ std::vector<bool> RealizabilityOracle::with_idle(std::vector<bool> keep) const {
 bool RealizabilityOracle::realizable(const std::vector<bool>& asked) {
     const std::vector<bool> keep = with_idle(asked);
     for (const auto& r : realizable_sets_)
-        if (subset(keep, r)) return true;
+        if (flags_within(keep, r)) return true;
     for (const auto& u : unrealizable_sets_)
-        if (subset(u, keep)) return false;
+        if (flags_within(u, keep)) return false;
     ++checks_;
     // A check filters a copy of the labelled arena's base: without room for one beside it,
     // the labelled arena is dropped and the checks rebuild (each smaller than the base).
@@ -142,7 +134,9 @@ void RealizabilityOracle::charge() {
         held + memo, [this] { return "in the explanation's realizability checks, after " + std::to_string(checks_); });
 }
 
-bool RealizabilityOracle::in_focus(const std::vector<bool>& keep) const { return labelled_ && subset(keep, universe_); }
+bool RealizabilityOracle::in_focus(const std::vector<bool>& keep) const {
+    return labelled_ && flags_within(keep, universe_);
+}
 
 bool RealizabilityOracle::focus(const std::vector<bool>& asked, uint64_t max_states) {
     unfocus();

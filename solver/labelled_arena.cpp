@@ -50,14 +50,14 @@ Bitset reindex(const Bitset& bits, const std::vector<uint32_t>& kept) {
     return out;
 }
 
+}  // namespace
+
 bool flags_within(const std::vector<bool>& a, const std::vector<bool>& b) {
     if (a.size() != b.size()) return false;
     for (size_t k = 0; k < a.size(); ++k)
         if (a[k] && !b[k]) return false;
     return true;
 }
-
-}  // namespace
 
 bool keeps_within(const KeptConjuncts& k, const KeptConjuncts& u) {
     return flags_within(k.sys_trans, u.sys_trans) && flags_within(k.sys_goals, u.sys_goals) && k.sys_init == u.sys_init;

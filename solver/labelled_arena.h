@@ -37,6 +37,8 @@ struct KeptConjuncts {
     friend bool operator==(const KeptConjuncts&, const KeptConjuncts&) = default;
 };
 
+// Are the flags of `a` set only where `b`'s are (same length)?
+bool flags_within(const std::vector<bool>& a, const std::vector<bool>& b);
 // Does `k` keep a subset of `u`'s safeties and goals, and exactly `u`'s initial conjuncts
 // (so that both have the same starts)?
 bool keeps_within(const KeptConjuncts& k, const KeptConjuncts& u);
