@@ -78,17 +78,22 @@ public:
 
 private:
     // mu Y. OR_i nu X. cox((J^s_j & Z') | Y' | (!J^e_i & X')), Gauss-Seidel: each nu X
-    // reads the Y its predecessors in the round just grew (sound for a least fixpoint:
-    // every iterate stays below it, and a round that adds nothing is a fixpoint). A state
-    // first held by X_i in round r gets rank (r, i): every good edge of it leads to the
-    // goal, to a lower rank, or (avoiding J^e_i) to rank (r, i) again. Stops as soon as Y
-    // covers Z: what lies beyond can only matter outside Z.
+    // reads the Y its predecessors just grew (sound for a least fixpoint: every iterate
+    // stays below it, and a round that adds nothing is a fixpoint). After every growth Y is
+    // closed under the robot's attractor (saturate: mu Y holds cox(Y) and the goal edges,
+    // so the iterate stays below it), which leaves to the nu X passes only what needs the
+    // environment's goals avoided. Ranks number the passes and the attractor's layers in
+    // the order states enter Y: a state first held by nu X_i at rank r has cell i, and
+    // every good edge of it leads to the goal, to a lower rank, or (avoiding J^e_i) to rank
+    // (r, i) again; a state of a layer has a move of good edges into lower ranks only.
+    // Stops as soon as Y covers Z: what lies beyond can only matter outside Z.
     Bitset mu_y(const Bitset& z, uint32_t j, std::vector<uint32_t>* rank, std::vector<uint32_t>* cell) {
         const uint32_t n = a_.num_states();
         Bitset y(n);
         if (rank != nullptr) std::fill(rank->begin(), rank->end(), 0);
-        if (env_goal_true_) return attractor(z, sys_goals_[j], rank, cell);
-        for (uint32_t r = 1;; ++r) {
+        uint32_t last = saturate(y, z, sys_goals_[j], rank, cell, 1);  // the last rank given
+        if (env_goal_true_ || z.subset_of(y)) return y;                // nu X would add nothing new
+        for (;;) {
             bool grew = false;
             for (uint32_t i = 0; i < env_goals_.size(); ++i) {
                 const Bitset x = nu_x(z, y, sys_goals_[j], env_goals_[i]);
@@ -96,13 +101,14 @@ private:
                 if (rank != nullptr) {
                     x.for_each([&](uint32_t s) {
                         if (!y.test(s)) {
-                            (*rank)[s] = r;
+                            (*rank)[s] = last + 1;
                             (*cell)[s] = i;
                         }
                     });
                 }
                 y = x;  // x contains y
                 grew = true;
+                last = saturate(y, z, sys_goals_[j], rank, cell, last + 2);
                 if (z.subset_of(y)) return y;  // Z & Y can grow no further: the goal confirms Z
             }
             if (!grew) return y;
@@ -162,48 +168,60 @@ private:
     }
 
     /*------------------------------------------------------------------------------------
-     | mu_y when the only environment goal is TRUE: nu X then adds one layer per round (no
-     | edge avoids J^e), so the rounds are the breadth-first layers of the robot's attractor
-     | to the goal edges into Z, computed here in one linear pass. Post: the same Y, rank
-     | (the layer: the round that would add the state) and cell (0) as the rounds give.
+     | Adds to Y the robot's attractor of Y and of the goal edges into Z, one linear pass in
+     | breadth-first layers: a state with a move whose every edge is good (into Y, or a goal
+     | edge into Z) joins, with rank `first` plus its layer and cell 0. When the only
+     | environment goal is TRUE this alone is mu Y (nu X adds one layer per round). Pre: every
+     | move of a state of Y has a good edge. Returns the last rank given (first - 1: none).
      *----------------------------------------------------------------------------------*/
-    Bitset attractor(const Bitset& z, const Bitset& js, std::vector<uint32_t>* rank, std::vector<uint32_t>* cell) {
+    uint32_t saturate(Bitset& y, const Bitset& z, const Bitset& js, std::vector<uint32_t>* rank,
+                      std::vector<uint32_t>* cell, uint32_t first) {
         const uint32_t n = a_.num_states();
         ++passes_;
         check_limits();
-        Bitset y(n);
         uint32_t tail = 0;
-        for (uint32_t s = 0; s < n; ++s) {  // count_[s]: the moves of s without a good edge yet
+        for (uint32_t s = 0; s < n; ++s) {  // count_[m]: kHeld once m has a good edge
+            if (y.test(s)) continue;
             uint32_t open = 0;
             for (uint32_t m = a_.move_begin[s]; m < a_.move_begin[s + 1]; ++m) {
                 bool good = false;
-                for (uint32_t e = a_.edge_begin[m]; e < a_.edge_begin[m + 1] && !good; ++e)
-                    good = js.test(e) && z.test(a_.edge_target[e]);
+                for (uint32_t e = a_.edge_begin[m]; e < a_.edge_begin[m + 1] && !good; ++e) {
+                    const uint32_t t = a_.edge_target[e];
+                    good = y.test(t) || (js.test(e) && z.test(t));
+                }
                 count_[m] = good ? kHeld : 0;
                 open += good ? 0 : 1;
             }
             state_count_[s] = open;
-            if (open == 0) attract(y, s, 1, rank, tail);
         }
+        for (uint32_t s = 0; s < n; ++s)  // joined after the counts: y.test above saw the old Y
+            if (!y.test(s) && state_count_[s] == 0) attract(y, s, first, rank, cell, tail);
+        uint32_t last = tail > 0 ? first : first - 1;
         for (uint32_t head = 0; head < tail; ++head) {
             if ((head & 0xffff) == 0xffff) check_limits();
             const uint32_t t = queue_[head];
-            const uint32_t layer = rank != nullptr ? (*rank)[t] : 0;
+            const uint32_t layer = rank != nullptr ? (*rank)[t] : first;
             for (uint32_t k = a_.rev_begin[t]; k < a_.rev_begin[t + 1]; ++k) {
                 const uint32_t m = a_.edge_move[a_.rev_edge[k]];
                 const uint32_t s = a_.move_state[m];
                 if (count_[m] == kHeld || y.test(s)) continue;
                 count_[m] = kHeld;
-                if (--state_count_[s] == 0) attract(y, s, layer + 1, rank, tail);
+                if (--state_count_[s] == 0) {
+                    attract(y, s, layer + 1, rank, cell, tail);
+                    last = std::max(last, layer + 1);
+                }
             }
         }
-        if (cell != nullptr) y.for_each([&](uint32_t s) { (*cell)[s] = 0; });
-        return y;
+        return last;
     }
 
-    void attract(Bitset& y, uint32_t s, uint32_t layer, std::vector<uint32_t>* rank, uint32_t& tail) {
+    void attract(Bitset& y, uint32_t s, uint32_t layer, std::vector<uint32_t>* rank, std::vector<uint32_t>* cell,
+                 uint32_t& tail) {
         y.set(s);
-        if (rank != nullptr) (*rank)[s] = layer;
+        if (rank != nullptr) {
+            (*rank)[s] = layer;
+            (*cell)[s] = 0;
+        }
         queue_[tail++] = s;
     }
 
@@ -230,7 +248,7 @@ private:
     const SysFixpointOptions& o_;
     std::vector<uint32_t> count_;
     std::vector<uint32_t> queue_;
-    std::vector<uint32_t> state_count_;  // attractor(): per state, its moves without a good edge
+    std::vector<uint32_t> state_count_;  // saturate(): per state, its moves without a good edge
     bool env_goal_true_ = false;         // one environment goal, TRUE: mu_y is an attractor
     uint64_t passes_ = 0;
     uint64_t working_ = 0;

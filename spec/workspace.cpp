@@ -16,18 +16,6 @@ std::string word_of(const std::string& name) {
     return out;
 }
 
-// The k-th (from 1) of n pieces lying in the same regions as `piece`.
-std::pair<uint32_t, uint32_t> part_of(const Workspace& ws, uint32_t piece) {
-    uint32_t k = 0;
-    uint32_t n = 0;
-    for (uint32_t p = 0; p < ws.pieces.size(); ++p) {
-        if (ws.pieces[p].regions != ws.pieces[piece].regions) continue;
-        ++n;
-        if (p <= piece) ++k;
-    }
-    return {k, n};
-}
-
 }  // namespace
 
 bool Workspace::are_adjacent(uint32_t a, uint32_t b) const {
@@ -71,8 +59,8 @@ std::string Workspace::describe(uint32_t piece) const {
     std::vector<std::string> names;
     for (const uint32_t r : pieces[piece].regions) names.push_back(regions[r].name);
     std::string out = names.empty() ? "free space" : join(names, " and ");
-    const auto [k, n] = part_of(*this, piece);
-    if (n > 1) out += " (part " + std::to_string(k) + " of " + std::to_string(n) + ")";
+    const Piece& p = pieces[piece];
+    if (p.parts > 1) out += " (part " + std::to_string(p.part) + " of " + std::to_string(p.parts) + ")";
     return out;
 }
 
@@ -101,8 +89,9 @@ void label_pieces(Workspace& ws) {
         std::vector<std::string> words;
         for (const uint32_t r : p.regions) words.push_back(word_of(ws.regions[r].name));
         p.label = words.empty() ? (free_space_taken ? "others" : "free_space") : join(words, "+");
-        const uint32_t k = ++seen[p.regions];
-        if (count[p.regions] > 1) p.label += "." + std::to_string(k);
+        p.part = ++seen[p.regions];
+        p.parts = count[p.regions];
+        if (p.parts > 1) p.label += "." + std::to_string(p.part);
     }
 }
 

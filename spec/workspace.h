@@ -43,6 +43,8 @@ struct Piece {
     Outline outline;                // empty for a map without geometry
     std::string ltlmop_name;        // LTLMoP's name: "p13" when decomposed, else the region's name
     uint32_t ltlmop_index = 0;      // its number in LTLMoP's region bits (its place in LTLMoP's map)
+    uint32_t part = 1;              // it is part `part` (from 1) of the `parts` pieces lying in the
+    uint32_t parts = 1;             //   same regions (set by label_pieces)
 };
 
 struct Workspace {
