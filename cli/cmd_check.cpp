@@ -37,6 +37,7 @@ nlohmann::json result_json(const Gr1Spec& spec, const SolveResult& r, const RunS
     j["stats"] = {{"states", r.stats.states},
                   {"dropped_variables", r.stats.dropped_variables},
                   {"lost_states_pruned", r.stats.lost_states_pruned},
+                  {"expanded_states", r.stats.expanded_states},
                   {"env_moves", r.stats.env_moves},
                   {"edges", r.stats.edges},
                   {"arena_bytes", r.stats.arena_bytes},

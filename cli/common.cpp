@@ -234,7 +234,10 @@ void print_stats(std::ostream& out, const RunStats& s) {
                    (v.dropped_variables > 0 ? " (" + std::to_string(v.dropped_variables) +
                                                   " variables read only primed left out of the state)"
                                             : "") +
-                   (v.lost_states_pruned ? " (replies into states lost by a current-state guarantee left out)" : ""));
+                   (v.lost_states_pruned ? " (replies into states lost by a current-state guarantee left out)" : "") +
+                   (v.expanded_states < v.states ? " (stopped at a forced deadlock after expanding " +
+                                                       with_commas(v.expanded_states) + " states)"
+                                                 : ""));
     stats_line(out, "fixpoint", v.fixpoint_seconds,
                std::to_string(v.fixpoint_iterations) + " iterations, " + with_commas(v.attractor_passes) +
                    " attractor passes");

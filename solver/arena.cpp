@@ -194,7 +194,15 @@ public:
 
     Arena build() {
         add_initial_states();
-        for (uint32_t s = 0; s < states_.size(); ++s) expand(s);
+        uint64_t look_at = options_.first_look;  // in edges: each look costs one pass over them
+        for (uint32_t s = 0; s < states_.size(); ++s) {
+            expand(s);
+            if (a_.edge_target.size() < look_at || !options_.stop_at_forced_deadlock) continue;
+            look_at = 2 * a_.edge_target.size();
+            if (some_move_without_reply_ && deadlock_forced(*options_.stop_at_forced_deadlock)) break;
+        }
+        a_.expanded = static_cast<uint32_t>(explored_);
+        while (a_.move_begin.size() < states_.size()) a_.move_begin.push_back(a_.num_moves());  // not expanded
         finish();
         budget_.hold(a_.bytes());
         return std::move(a_);
@@ -298,12 +306,61 @@ private:
                     add_edge(intern_state(next));
                 } else if (sys_moves_.solve(slots)) {
                     add_edges(slots, next);
+                } else {
+                    some_move_without_reply_ = true;
                 }
                 tick();
             });
         }
         ++explored_;
         tick();
+    }
+
+    /*------------------------------------------------------------------------------------
+     | Can the environment force a deadlock from the initial condition on the states
+     | expanded so far, the others counted as won by the system? The environment's
+     | attractor to the moves without reply, backward over the edges built so far (a
+     | counting sort by target gives each state its incoming moves, once per edge).
+     | Pre: the states [0, explored_) are expanded, no other is.
+     *----------------------------------------------------------------------------------*/
+    bool deadlock_forced(InitSemantics init) {
+        const uint32_t n = states_.size();
+        const uint32_t moves = a_.num_moves();
+        const auto edges = static_cast<uint32_t>(a_.edge_target.size());
+        budget_.need(working_bytes(), (uint64_t{n} * 2 + moves + edges) * 4 + n / 8,
+                     [this] { return "while looking for a forced deadlock " + how_far(); });
+        const auto edge_end = [&](uint32_t m) { return m + 1 < moves ? a_.edge_begin[m + 1] : edges; };
+        PodVector<uint32_t> begin(size_t{n} + 1, 0);
+        for (const uint32_t t : a_.edge_target) ++begin[t + 1];
+        for (uint32_t t = 0; t < n; ++t) begin[t + 1] += begin[t];
+        PodVector<uint32_t> into(edges);  // the moves of the edges into each state, by target
+        PodVector<uint32_t> fill(begin.begin(), begin.end() - 1);
+        PodVector<uint32_t> open(moves);  // the edges of each move not yet into a lost state
+        PodVector<uint32_t> queue;
+        Bitset lost(n);
+        for (uint32_t m = 0; m < moves; ++m) {
+            for (uint32_t e = a_.edge_begin[m]; e < edge_end(m); ++e) into[fill[a_.edge_target[e]]++] = m;
+            open[m] = edge_end(m) - a_.edge_begin[m];
+            const uint32_t s = a_.move_state[m];
+            if (open[m] == 0 && !lost.test(s)) {
+                lost.set(s);
+                queue.push_back(s);
+            }
+        }
+        for (size_t head = 0; head < queue.size(); ++head) {
+            const uint32_t t = queue[head];
+            for (uint32_t k = begin[t]; k < begin[t + 1]; ++k) {
+                const uint32_t m = into[k];
+                const uint32_t s = a_.move_state[m];
+                if (--open[m] == 0 && !lost.test(s)) {
+                    lost.set(s);
+                    queue.push_back(s);
+                }
+            }
+        }
+        Bitset won(n, true);
+        lost.for_each([&](uint32_t s) { won.reset(s); });
+        return !initial_condition_holds(a_, won, init);
     }
 
     // The successors of one move: (x', y') for each reply y'.
@@ -461,6 +518,7 @@ private:
     std::vector<int32_t> slots_, input_scratch_;
     PodVector<uint32_t> group_of_;  // while the initial states are enumerated
     uint64_t explored_ = 0;
+    bool some_move_without_reply_ = false;  // a deadlock to force is known
     uint64_t ticks_ = 0;
     std::chrono::steady_clock::time_point last_progress_;
 };

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "solver/bitset.h"
@@ -27,6 +28,11 @@ struct Arena {
     std::vector<uint32_t> dropped_vars;
     // Replies into lost states were left out (ArenaOptions::prune_lost_states applied).
     bool pruned = false;
+    // The states [0, expanded) have all their moves; when expanded < num_states() the build
+    // stopped at a deadlock the environment forces (ArenaOptions::stop_at_forced_deadlock)
+    // and the other states have no move (won by the system: the game is lost all the same).
+    uint32_t expanded = 0;
+    [[nodiscard]] bool complete() const { return expanded == num_states(); }
 
     PodVector<uint64_t> packed;       // codec.words() words per state
     PodVector<uint32_t> move_begin;   // state -> its moves [move_begin[s], move_begin[s+1])
@@ -76,6 +82,13 @@ struct ArenaOptions {
     // initial state per input (lost_states.h): the winner of every game on the arena stays,
     // but the arena is no longer the whole game graph of the formulas.
     bool prune_lost_states = false;
+    // Stop expanding once the environment can force a deadlock from the initial condition
+    // (under this semantics) on the states expanded so far, counting the others as won by the
+    // system: beyond them the system can only do worse. Looked at once `first_look` edges
+    // are built, then whenever their number doubles, and only once some move has no reply.
+    // The arena is then partial (Arena::complete()).
+    std::optional<InitSemantics> stop_at_forced_deadlock;
+    uint64_t first_look = 1U << 16;
 };
 
 // The variables whose current value no transition or goal of `spec` reads.

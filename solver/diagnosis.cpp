@@ -4,6 +4,7 @@
 
 #include "solver/state_components.h"
 #include "solver/sys_fixpoint.h"
+#include "spec/invariant.h"
 
 namespace gr1x {
 
@@ -30,8 +31,9 @@ GoalSets goals_of(const Arena& a) { return GoalSets{a.env_goals, a.sys_goals}; }
 
 // States from which some path (both players cooperating: any move, any reply) meets every
 // goal of `goals` infinitely often: backward reachability from the fair strongly connected
-// components (those with an internal edge in each goal). Linear in the arena.
-Bitset fair_reachable(const Arena& a, const std::vector<const Bitset*>& goals) {
+// components (those with an internal edge in each goal), and from the states not expanded
+// when `unexpanded_too`. Linear in the arena.
+Bitset fair_reachable(const Arena& a, const std::vector<const Bitset*>& goals, bool unexpanded_too) {
     const uint32_t n = a.num_states();
     const StateComponents sc = state_components(a);
     const std::vector<uint32_t>& comp = sc.component;
@@ -48,7 +50,8 @@ Bitset fair_reachable(const Arena& a, const std::vector<const Bitset*>& goals) {
     std::vector<uint32_t> queue;
     for (uint32_t s = 0; s < n; ++s) {
         const auto& c = covered[comp[s]];
-        if (std::all_of(c.begin(), c.end(), [](bool b) { return b; }) && !c.empty()) {
+        const bool fair = std::all_of(c.begin(), c.end(), [](bool b) { return b; }) && !c.empty();
+        if (fair || (unexpanded_too && s >= a.expanded)) {
             good.set(s);
             queue.push_back(s);
         }
@@ -66,16 +69,27 @@ Bitset fair_reachable(const Arena& a, const std::vector<const Bitset*>& goals) {
     return good;
 }
 
-bool cooperatively_satisfiable(const Arena& a, InitSemantics init) {
+}  // namespace
+
+std::optional<bool> cooperatively_satisfiable(const Arena& a, InitSemantics init) {
     std::vector<const Bitset*> goals;
     for (const auto& g : a.env_goals) goals.push_back(&g);
     for (const auto& g : a.sys_goals) goals.push_back(&g);
-    const Bitset z = fair_reachable(a, goals);
-    const auto& starts = a.init_group_states;
-    auto in_z = [&](uint32_t s) { return z.test(s); };
-    return init == InitSemantics::All ? std::all_of(starts.begin(), starts.end(), in_z)
-                                      : std::any_of(starts.begin(), starts.end(), in_z);
+    const auto holds = [&](bool unexpanded_too) {
+        const Bitset z = fair_reachable(a, goals, unexpanded_too);
+        const auto& starts = a.init_group_states;
+        auto in_z = [&](uint32_t s) { return z.test(s); };
+        return init == InitSemantics::All ? std::all_of(starts.begin(), starts.end(), in_z)
+                                          : std::any_of(starts.begin(), starts.end(), in_z);
+    };
+    // A fair cycle among expanded states is one of the whole arena; with the states not
+    // expanded counted as fair, a "no" is one of the whole arena too.
+    if (holds(false)) return true;
+    if (a.complete() || !holds(true)) return false;
+    return std::nullopt;
 }
+
+namespace {
 
 std::string goal_words(const Gr1Spec& spec, uint32_t j) {
     const auto& goals = spec.part(Part::SysGoals);
@@ -112,7 +126,7 @@ void diagnose_vacuity(const Gr1Spec& spec, const Arena& a, InitSemantics init, D
     d.vacuous = true;
     std::vector<const Bitset*> env_goals;
     for (const auto& goal : a.env_goals) env_goals.push_back(&goal);
-    const Bitset keepable = fair_reachable(a, env_goals);
+    const Bitset keepable = fair_reachable(a, env_goals, false);
     bool from_start = true;
     for (const uint32_t s : a.init_group_states) from_start = from_start && keepable.test(s);
     (void)spec;
@@ -133,8 +147,10 @@ void diagnose_failure(const Gr1Spec& spec, const Arena& a, InitSemantics init, D
                       const ResourceBudget* budget) {
     GoalSets safety{{Bitset(a.num_edges(), true)}, {Bitset(a.num_edges(), true)}};
     d.failure = wins(a, safety, init, budget) ? Failure::Livelock : Failure::Deadlock;
-    d.unsatisfiable = !cooperatively_satisfiable(a, init);
-    for (uint32_t j = 0; j < spec.part(Part::SysGoals).size(); ++j)
+    const std::optional<bool> satisfiable = cooperatively_satisfiable(a, init);
+    GR1X_ASSERT(satisfiable.has_value());  // solve() builds the whole arena otherwise
+    d.unsatisfiable = !*satisfiable;
+    for (uint32_t j = 0; j < spec.part(Part::SysGoals).size() && a.complete(); ++j)
         if (a.sys_goals[j].none()) d.unreachable_goals.push_back(j);
     if (d.failure == Failure::Livelock) {
         GoalSets g = goals_of(a);

@@ -23,10 +23,15 @@ struct Diagnosis {
     bool unsatisfiable = false;  // the robot fails whatever the environment does
     Failure failure = Failure::None;
     std::optional<uint32_t> culprit_goal;     // index in SysGoals: the first goal whose addition fails
-    std::vector<uint32_t> unreachable_goals;  // system goals that hold on no reachable move
+    std::vector<uint32_t> unreachable_goals;  // system goals that hold on no reachable move (whole arenas only)
     std::vector<std::string> findings;        // LTLMoP's analysis messages
     std::string summary;                      // one or two sentences a robotics student understands
 };
+
+// Can both players together, from the initial condition (under `init`), meet every goal
+// infinitely often? On a partial arena (Arena::complete() false) nullopt when the part
+// built cannot tell.
+std::optional<bool> cooperatively_satisfiable(const Arena& arena, InitSemantics init);
 
 // `realizable` is the verdict solve() gave on the same arena and semantics. Works on that
 // arena alone (no second arena is built). `budget` (if any) bounds its fixpoints.

@@ -332,6 +332,7 @@ Arena LabelledArena::filtered(const KeptConjuncts& keep, bool with_states, std::
         }
     }
     const auto reached = static_cast<uint32_t>(order.size());
+    a.expanded = reached;
     a.move_begin.push_back(static_cast<uint32_t>(a.move_state.size()));
     a.edge_begin.push_back(static_cast<uint32_t>(kept.size()));
     a.rev_begin.assign(size_t{reached} + 1, 0);

@@ -63,11 +63,21 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const Resour
     const bool verdict_only = !options.strategy && !options.counterstrategy && !options.exact_counts;
     ao.drop_unread_variables = options.drop_unread_variables && verdict_only;
     ao.prune_lost_states = options.prune_lost_states && verdict_only;
-    const Arena arena = build_arena(spec, ao, budget);
+    if (options.stop_at_forced_deadlock && verdict_only) ao.stop_at_forced_deadlock = init;
+    ao.first_look = options.first_look_edges;
+    Arena arena = build_arena(spec, ao, budget);
+    if (!arena.complete() && options.diagnose && !cooperatively_satisfiable(arena, init)) {
+        // The part built cannot tell an unsatisfiable spec from an unrealizable one.
+        budget.release(arena.bytes());
+        arena = Arena{};
+        ao.stop_at_forced_deadlock.reset();
+        arena = build_arena(spec, ao, budget);
+    }
     result.stats.arena_seconds = seconds_since(t0);
     result.stats.states = arena.num_states();
     result.stats.dropped_variables = static_cast<uint32_t>(arena.dropped_vars.size());
     result.stats.lost_states_pruned = arena.pruned;
+    result.stats.expanded_states = arena.expanded;
     result.stats.env_moves = arena.num_moves();
     result.stats.edges = arena.num_edges();
     result.stats.arena_bytes = arena.bytes();
@@ -88,7 +98,8 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const Resour
     result.stats.fixpoint_iterations = fp.iterations;
     result.stats.attractor_passes = fp.attractor_passes;
     result.realizable = fp.complete && initial_condition_holds(arena, fp.winning, init);
-    result.counts = count(arena, fp.winning, fp.complete && arena.dropped_vars.empty() && !arena.pruned);
+    result.counts =
+        count(arena, fp.winning, fp.complete && arena.dropped_vars.empty() && !arena.pruned && arena.complete());
     budget.hold(fp.rank.size() * uint64_t{arena.num_states()} * 8);  // rank and cell, while the strategy is built
 
     t0 = std::chrono::steady_clock::now();

@@ -37,6 +37,11 @@ struct SolveOptions {
     // Likewise, leave out the replies into states the system has lost for sure
     // (ArenaOptions::prune_lost_states).
     bool prune_lost_states = true;
+    // Likewise, stop building the arena once the environment can force a deadlock from the
+    // initial condition on the states built so far (ArenaOptions::stop_at_forced_deadlock):
+    // the verdict and its kind (a deadlock) are known; the counts then cover the part built.
+    bool stop_at_forced_deadlock = true;
+    uint64_t first_look_edges = 1U << 16;           // ArenaOptions::first_look
     std::function<void(const Progress&)> progress;  // called about once a second, may be empty
 };
 
@@ -55,6 +60,7 @@ struct SolveStats {
     uint64_t states = 0;
     uint32_t dropped_variables = 0;   // left out of the state (SolveOptions::drop_unread_variables)
     bool lost_states_pruned = false;  // SolveOptions::prune_lost_states applied
+    uint64_t expanded_states = 0;     // < states: stopped at a forced deadlock (the rest unexpanded)
     uint64_t env_moves = 0;
     uint64_t edges = 0;
     uint64_t arena_bytes = 0;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/diagnosis.h"
 #include "solver/solve.h"
 #include "solver/verify.h"
 #include "spec/load.h"
@@ -172,6 +173,52 @@ TEST(DifferentialRandom, LostStatePruningKeepsVerdictAndDiagnosis) {
     }
     EXPECT_EQ(failures, 0U);
     EXPECT_GT(applied, 150U) << "the pruning applied too rarely for this test to say much";
+}
+
+// What differs between solve() stopping at a forced deadlock (looking after every
+// doubling of the edges from the first) and solve() building the whole arena, or with the
+// reference's verdict; "" when nothing. `stopped`: the build stopped early.
+std::string early_stop_disagreement(const Gr1Spec& spec, const ReferenceResult& ref, InitSemantics init,
+                                    bool& stopped) {
+    SolveOptions options;
+    options.init = init;
+    options.diagnose = true;
+    options.first_look_edges = 1;
+    const SolveResult early = solve(spec, options);
+    options.stop_at_forced_deadlock = false;
+    const SolveResult whole = solve(spec, options);
+    stopped = early.stats.expanded_states < early.stats.states;
+    if (whole.stats.expanded_states != whole.stats.states) return "stopped although the option is off";
+    if (early.realizable != ref.realizable(init)) return "verdict differs from the reference";
+    if (stopped && early.diagnosis->failure != Failure::Deadlock) return "stopped early but not at a deadlock";
+    const Diagnosis& a = *early.diagnosis;
+    const Diagnosis& b = *whole.diagnosis;
+    if (a.vacuous != b.vacuous || a.unsatisfiable != b.unsatisfiable || a.failure != b.failure)
+        return "diagnosis differs: " + a.summary + " / " + b.summary;
+    return {};
+}
+
+// Stopping the arena at a deadlock the environment forces keeps the verdict (the
+// reference's) and the kind of failure (the whole arena's).
+TEST(DifferentialRandom, StopAtForcedDeadlockKeepsVerdictAndKind) {
+    size_t failures = 0;
+    size_t stopped = 0;
+    for (uint64_t seed = 310'000; seed < 311'500; ++seed) {
+        RandomSpecOptions opt;
+        opt.transition_goals = seed % 2 == 0;
+        const Gr1Spec spec = random_spec(seed, opt);
+        const ReferenceResult ref = reference_solve(spec);
+        for (InitSemantics init : {InitSemantics::EnvAllSysExists, InitSemantics::All}) {
+            bool early = false;
+            const std::string what = early_stop_disagreement(spec, ref, init, early);
+            stopped += early ? 1 : 0;
+            if (!what.empty() && ++failures <= kShownFailures)
+                ADD_FAILURE() << "seed " << seed << ", init " << init_semantics_name(init) << ": " << what << '\n'
+                              << spec_text(spec);
+        }
+    }
+    EXPECT_EQ(failures, 0U);
+    EXPECT_GT(stopped, 100U) << "the build stopped early too rarely for this test to say much";
 }
 
 // docs/SLUGS.md 2.4's edge-case table, through solve().

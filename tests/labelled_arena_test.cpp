@@ -78,8 +78,9 @@ TEST(LabelledArena, RejectsFlagsThatDoNotMatch) {
 
 TEST(LabelledArena, ALimitStopsTheBuild) {
     const test::GuaranteeFamily f = test::guarantee_family(test::random_spec(5, {}));
-    EXPECT_THROW(LabelledArena(f.spec, f.droppable, ArenaOptions{ResourceLimits{1, 1ULL << 30, {}}, {}}),
-                 ResourceLimit);
+    ArenaOptions o;
+    o.limits = ResourceLimits{1, 1ULL << 30, {}};
+    EXPECT_THROW(LabelledArena(f.spec, f.droppable, o), ResourceLimit);
 }
 
 }  // namespace
