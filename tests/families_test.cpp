@@ -347,9 +347,13 @@ std::map<std::string, std::string> row_of(const std::vector<std::vector<std::str
     return row;
 }
 
+// The harness, with the gr1x under test.
+std::string compare_command() {
+    return "python3 " + quoted(test::source_path("benchmarks/compare")) + " --gr1x " + quoted(test::gr1x_binary());
+}
+
 test::CommandResult run_compare(const std::string& slugs, const TempDir& out) {
-    const std::string cmd = "python3 " + quoted(test::source_path("benchmarks/compare")) + " --gr1x " +
-                            quoted(test::gr1x_binary()) + " --slugs " + quoted(slugs) + " --repetitions 1 --out " +
+    const std::string cmd = compare_command() + " --slugs " + quoted(slugs) + " --repetitions 1 --out " +
                             quoted(out.file("results")) + " " +
                             quoted(test::source_path("examples/hallway/hallway_patrol.spec")) + " " +
                             quoted(test::source_path("examples/hallway/hallway_livelock.spec"));
@@ -442,8 +446,7 @@ TEST(CompareHarness, ComparesTheFourCountsOnAFolder) {
     const TempDir specs("compare_counts_specs");
     generate("robot_grid", "--size 4 --doors 2 --format structuredslugs", specs);
     auto run = [&](uint32_t winning) {
-        return test::run_command("python3 " + quoted(test::source_path("benchmarks/compare")) + " --gr1x " +
-                                 quoted(test::gr1x_binary()) + " --slugs " + quoted(counting_slugs(out, winning)) +
+        return test::run_command(compare_command() + " --slugs " + quoted(counting_slugs(out, winning)) +
                                  " --repetitions 1 --out " + quoted(out.file("results")) + " " + quoted(specs.str()));
     };
     const auto good = run(56);
@@ -456,6 +459,92 @@ TEST(CompareHarness, ComparesTheFourCountsOnAFolder) {
     row = row_of(read_csv(out.file("results/results.csv")), "robot_grid_n4_k2_a1_g2_realizable.structuredslugs");
     EXPECT_EQ(row["counts_agreement"], "DISAGREE");
     EXPECT_EQ(row["agreement"], "DISAGREE");
+}
+
+// slugs when it is on PATH (then the sweeps below check its verdicts and counts too), else `none`.
+std::string slugs_on_path() {
+    auto r = test::run_command("command -v slugs", false);
+    while (!r.output.empty() && std::isspace(static_cast<unsigned char>(r.output.back())) != 0) r.output.pop_back();
+    return r.exit_code == 0 && !r.output.empty() ? r.output : "none";
+}
+
+// The path of the part (of a --jobs sweep into `out`) whose name starts with `prefix`, or "".
+std::string part_file(const TempDir& out, const std::string& prefix) {
+    for (const auto& e : fs::directory_iterator(out.file("jobs/parts")))
+        if (e.path().filename().string().starts_with(prefix)) return e.path().string();
+    return "";
+}
+
+// --jobs writes one line per spec (the family generated beforehand); the lines, run by plain sh
+// from another folder, and --merge give the table of a normal run of the same sweep: the same
+// columns, rows, verdicts, sizes and counts; only the times differ. The family is realizable by
+// design; --max-states 100 lies between its 60 (size 3) and 112 (size 4) states, so the lines must
+// pass --gr1x-arg on for size 4 to stop at the limit. A deleted part, or one that lost its last
+// stage, makes --merge exit 3 naming the spec and the stage; the other rows are still written.
+TEST(CompareHarness, JobLinesAndTheirMergeGiveTheTableOfANormalRun) {
+    const TempDir out("compare_jobs");
+    const std::string sweep =
+        compare_command() +
+        " --family robot_grid --sizes 3,4 --repetitions 1 --counts --gr1x-arg=--max-states=100 --slugs " +
+        quoted(slugs_on_path());
+    const auto normal = test::run_command(sweep + " --out " + quoted(out.file("normal")));
+    ASSERT_EQ(normal.exit_code, 0) << normal.output;
+    const auto jobs =
+        test::run_command(sweep + " --out " + quoted(out.file("jobs")) + " --jobs " + quoted(out.file("lines")));
+    ASSERT_EQ(jobs.exit_code, 0) << jobs.output;
+    EXPECT_TRUE(fs::exists(out.file("jobs/specs/robot_grid/robot_grid_n4_k3_a1_g2_realizable.structuredslugs")));
+    EXPECT_FALSE(fs::exists(out.file("jobs/results.csv")));
+    const std::string lines = test::read_text(out.file("lines"));
+    EXPECT_EQ(std::count(lines.begin(), lines.end(), '\n'), 4) << lines;  // sizes 3 and 4, .spec and .structuredslugs
+    const auto ran = test::run_command("cd / && sh " + quoted(out.file("lines")));
+    ASSERT_EQ(ran.exit_code, 0) << ran.output;
+
+    const std::string merge =
+        "python3 " + quoted(test::source_path("benchmarks/compare")) + " --merge " + quoted(out.file("jobs"));
+    const auto merged = test::run_command(merge);
+    ASSERT_EQ(merged.exit_code, 0) << merged.output;
+    const auto expected = read_csv(out.file("normal/results.csv"));
+    auto csv = read_csv(out.file("jobs/results.csv"));
+    ASSERT_EQ(expected.size(), 5U);
+    ASSERT_EQ(csv.size(), expected.size());
+    EXPECT_EQ(csv[0], expected[0]);
+    for (size_t r = 1; r < expected.size(); ++r) {
+        const std::string& spec = expected[r][0];
+        auto want = row_of(expected, spec);
+        auto got = row_of(csv, spec);
+        EXPECT_EQ(want["gr1x_verdict"], want["size"] == "3" ? "realizable" : "limit") << spec;
+        for (const char* column : {"family", "size", "format", "init", "states", "edges", "gr1x_verdict", "gr1x_runs",
+                                   "gr1x_counts", "slugs_verdict", "slugs_counts", "counts_agreement", "agreement"})
+            EXPECT_EQ(got[column], want[column]) << spec << " " << column;
+        EXPECT_EQ(got["gr1x_median_s"].empty(), want["gr1x_median_s"].empty()) << spec;
+        EXPECT_EQ(got["gr1x_parse_s"].empty(), want["gr1x_parse_s"].empty()) << spec;  // --stats
+    }
+
+    const std::string deleted = part_file(out, "002_");
+    const std::string truncated = part_file(out, "001_");
+    ASSERT_FALSE(deleted.empty());
+    ASSERT_FALSE(truncated.empty());
+    const std::string deleted_spec = nlohmann::json::parse(test::read_text(deleted))["spec"];
+    fs::remove(deleted);
+    auto part = nlohmann::json::parse(test::read_text(truncated));
+    const std::string truncated_spec = part["spec"];
+    ASSERT_EQ(part["stages"].erase("counts"), 1U);
+    std::ofstream(truncated) << part.dump();
+    const auto incomplete = test::run_command(merge);
+    EXPECT_EQ(incomplete.exit_code, 3) << incomplete.output;
+    EXPECT_NE(incomplete.output.find("INCOMPLETE " + deleted_spec + ": no part; no gr1x"), std::string::npos)
+        << incomplete.output;
+    EXPECT_NE(incomplete.output.find("INCOMPLETE " + truncated_spec + ": no counts result"), std::string::npos)
+        << incomplete.output;
+    csv = read_csv(out.file("jobs/results.csv"));
+    ASSERT_EQ(csv.size(), expected.size());
+    for (size_t r = 1; r < expected.size(); ++r) {
+        const std::string& spec = expected[r][0];
+        auto got = row_of(csv, spec);
+        const bool gone = deleted_spec.ends_with("/" + spec);
+        EXPECT_EQ(got["gr1x_verdict"], gone ? "missing" : row_of(expected, spec)["gr1x_verdict"]) << spec;
+        EXPECT_EQ(got["counts_agreement"] == "missing", truncated_spec.ends_with("/" + spec)) << spec;
+    }
 }
 
 }  // namespace
