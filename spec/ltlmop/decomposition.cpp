@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
+#include <unordered_map>
 
+#include "spec/ltlmop/box_index.h"
 #include "spec/ltlmop/convex_partition.h"
 #include "spec/ltlmop/python_dict_order.h"
 #include "spec/ltlmop/shared_borders.h"
@@ -79,7 +82,12 @@ bool before(const Shape& a, const Shape& b) {
     return key(a) < key(b);
 }
 
-// Cuts the boundary by every area in LTLMoP's order and numbers the pieces.
+// Cuts the boundary by every area in LTLMoP's order and numbers the pieces: depth first,
+// each cell cut by the next area in sorted name order whose bounding box meets the cell's,
+// the part outside the area before the part inside. Only those areas are visited: each cell
+// carries the areas (by depth) whose boxes meet its own, taken from an rtree or, when its
+// box lies within its parent's, from the parent's list. Iterative, so that thousands of
+// areas do not exhaust the stack.
 class Cutter {
 public:
     explicit Cutter(const DecompositionInput& in) : in_(in) {
@@ -87,27 +95,63 @@ public:
         std::iota(order_.begin(), order_.end(), 0U);
         std::sort(order_.begin(), order_.end(),
                   [&in](uint32_t a, uint32_t b) { return in.areas[a].name < in.areas[b].name; });
-        for (const MapArea& a : in.areas) boxes_.push_back(a.area.bounds());
+        for (const uint32_t a : order_)
+            boxes_.push_back(in.areas[a].area.empty() ? Eigen::AlignedBox2d() : in.areas[a].area.bounds());
     }
 
     std::vector<RawPiece> run(uint32_t& count) {
-        std::vector<uint32_t> inside;
-        cut(in_.boundary, 0, inside, count);
+        const BoxIndex index(boxes_);
+        std::vector<Cell> stack;
+        stack.push_back(cell_of(in_.boundary, {}, 0, nullptr, index));
+        while (!stack.empty()) {
+            Cell c = std::move(stack.back());
+            stack.pop_back();
+            step(std::move(c), stack, index, count);
+        }
         return std::move(out_);
     }
 
 private:
-    void cut(const PolygonSet& cell, size_t depth, std::vector<uint32_t>& inside, uint32_t& count) {
-        if (depth == order_.size()) return emit(cell, inside, count);
-        const uint32_t a = order_[depth];
-        const PolygonSet& area = in_.areas[a].area;
-        if (area.empty() || !cell.bounds().intersects(boxes_[a])) return cut(cell, depth + 1, inside, count);
-        if (const PolygonSet outside = cell - area; !outside.empty()) cut(outside, depth + 1, inside, count);
-        if (const PolygonSet within = cell & area; !within.empty()) {
-            inside.push_back(a);
-            cut(within, depth + 1, inside, count);
-            inside.pop_back();
+    struct Cell {
+        PolygonSet shape;
+        Eigen::AlignedBox2d box;
+        std::vector<uint32_t> inside;  // the areas it lies in, by input index, in depth order
+        std::shared_ptr<const std::vector<uint32_t>> candidates;  // depths whose boxes may meet `box`, ascending
+        size_t next = 0;                                          // the first candidate not yet cut by
+    };
+
+    // A cell cut by the areas from `depth` on; `parent` is the cell it was cut from.
+    Cell cell_of(PolygonSet shape, std::vector<uint32_t> inside, uint32_t depth, const Cell* parent,
+                 const BoxIndex& index) const {
+        Cell c{std::move(shape), {}, std::move(inside), nullptr, 0};
+        c.box = c.shape.bounds();
+        if (parent != nullptr && parent->box.contains(c.box)) {
+            c.candidates = parent->candidates;
+            c.next = parent->next;
+        } else {
+            c.candidates = std::make_shared<const std::vector<uint32_t>>(index.meeting(c.box));
         }
+        const auto& cs = *c.candidates;
+        c.next = static_cast<size_t>(
+            std::lower_bound(cs.begin() + static_cast<std::ptrdiff_t>(c.next), cs.end(), depth) - cs.begin());
+        return c;
+    }
+
+    // Cuts `c` by its next area, pushing the inside part and then the outside part (which is
+    // thus taken first), or emits it when no area is left.
+    void step(Cell c, std::vector<Cell>& stack, const BoxIndex& index, uint32_t& count) {
+        const auto& cs = *c.candidates;
+        while (c.next < cs.size() && !c.box.intersects(boxes_[cs[c.next]])) ++c.next;
+        if (c.next == cs.size()) return emit(c.shape, c.inside, count);
+        const uint32_t depth = cs[c.next];
+        const PolygonSet& area = in_.areas[order_[depth]].area;
+        PolygonSet outside = c.shape - area;
+        if (PolygonSet within = c.shape & area; !within.empty()) {
+            std::vector<uint32_t> inside = c.inside;
+            inside.push_back(order_[depth]);
+            stack.push_back(cell_of(std::move(within), std::move(inside), depth + 1, nullptr, index));
+        }
+        if (!outside.empty()) stack.push_back(cell_of(std::move(outside), std::move(c.inside), depth + 1, &c, index));
     }
 
     void emit(const PolygonSet& cell, const std::vector<uint32_t>& inside, uint32_t& count) {
@@ -134,8 +178,8 @@ private:
     }
 
     const DecompositionInput& in_;
-    std::vector<uint32_t> order_;
-    std::vector<Eigen::AlignedBox2d> boxes_;
+    std::vector<uint32_t> order_;             // depth -> input index
+    std::vector<Eigen::AlignedBox2d> boxes_;  // by depth (empty for an empty area)
     std::vector<RawPiece> out_;
 };
 
@@ -153,13 +197,21 @@ void drop_slivers(std::vector<RawPiece>& pieces, PythonDictOrder& dict) {
     pieces = std::move(kept);
 }
 
+// Each piece's position by its name (names are unique).
+std::unordered_map<std::string, size_t> positions_by_name(const std::vector<RawPiece>& pieces) {
+    std::unordered_map<std::string, size_t> out;
+    for (size_t i = 0; i < pieces.size(); ++i) out.emplace(pieces[i].name, i);
+    return out;
+}
+
 // LTLMoP's convexify: in dictionary order, a piece that falls into several convex parts is
 // replaced by them, numbered on; the rest keep their names.
 std::vector<RawPiece> convexified(std::vector<RawPiece> pieces, const PythonDictOrder& dict, uint32_t& count,
                                   PythonDictOrder& out_dict) {
     std::vector<RawPiece> out;
+    const auto position = positions_by_name(pieces);
     for (const std::string& name : dict.keys()) {
-        auto it = std::find_if(pieces.begin(), pieces.end(), [&name](const RawPiece& p) { return p.name == name; });
+        const auto it = pieces.begin() + static_cast<std::ptrdiff_t>(position.at(name));
         const std::vector<Ring> parts = convex_partition(it->shape);
         if (parts.size() <= 1) {
             out_dict.insert(name);
@@ -207,9 +259,12 @@ Decomposition decompose(const DecompositionInput& input) {
         final_dict = dict;
     Decomposition d;
     d.pieces_of.resize(input.areas.size());
+    const auto position = positions_by_name(raw);
     for (const std::string& name : final_dict.keys()) {
-        const auto it = std::find_if(raw.begin(), raw.end(), [&name](const RawPiece& p) { return p.name == name; });
-        if (it == raw.end() || in_obstacle(*it, input)) continue;
+        const auto found = position.find(name);
+        if (found == position.end()) continue;
+        const auto it = raw.begin() + static_cast<std::ptrdiff_t>(found->second);
+        if (in_obstacle(*it, input)) continue;
         for (const uint32_t a : it->areas) d.pieces_of[a].push_back(static_cast<uint32_t>(d.pieces.size()));
         d.pieces.push_back(MapPiece{it->name, std::move(it->shape), it->areas});
     }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <string_view>
+#include <unordered_map>
 
 #include "spec/ltlmop/decomposition.h"
 #include "spec/ltlmop/locative_areas.h"
@@ -111,9 +113,11 @@ DecompositionInput decomposition_input(const RegionsFile& map, const std::vector
 std::vector<int32_t> region_of_area(const RegionsFile& map, const RobotRegions& robot, const DecompositionInput& in,
                                     size_t locatives) {
     std::vector<int32_t> out(in.areas.size(), -1);
+    std::unordered_map<std::string_view, int32_t> robot_index;  // region names are unique
+    for (uint32_t i = 0; i < robot.size(); ++i)
+        robot_index.emplace(map.regions[robot.file_index[i]].name, static_cast<int32_t>(i));
     for (uint32_t a = 0; a + locatives < in.areas.size(); ++a)
-        for (uint32_t i = 0; i < robot.size(); ++i)
-            if (map.regions[robot.file_index[i]].name == in.areas[a].name) out[a] = static_cast<int32_t>(i);
+        if (const auto it = robot_index.find(in.areas[a].name); it != robot_index.end()) out[a] = it->second;
     for (size_t k = 0; k < locatives; ++k)
         out[in.areas.size() - locatives + k] = static_cast<int32_t>(robot.size() + k);
     return out;

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "spec/ltlmop/box_index.h"
+
 namespace gr1x::ltlmop {
 
 namespace {
@@ -58,10 +60,11 @@ std::vector<std::pair<uint32_t, uint32_t>> shared_borders(const std::vector<Shap
         edges.push_back(edges_of(s));
         boxes.push_back(box_of(edges.back(), tolerance));
     }
+    const BoxIndex index(boxes);
     std::vector<std::pair<uint32_t, uint32_t>> out;
     for (uint32_t i = 0; i < shapes.size(); ++i)
-        for (uint32_t j = i + 1; j < shapes.size(); ++j) {
-            if (boxes[i].isEmpty() || boxes[j].isEmpty() || !boxes[i].intersects(boxes[j])) continue;
+        for (const uint32_t j : index.meeting(boxes[i])) {
+            if (j <= i || !boxes[i].intersects(boxes[j])) continue;
             bool touching = false;
             for (const Edge& e : edges[i]) {
                 for (const Edge& f : edges[j]) touching = touching || share(e, f, tolerance);
