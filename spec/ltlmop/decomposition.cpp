@@ -82,6 +82,12 @@ bool before(const Shape& a, const Shape& b) {
     return key(a) < key(b);
 }
 
+// False when the boxes meet only along a line or at a point: then shapes within them share
+// no interior and their intersection is empty.
+bool boxes_meet_inside(const Eigen::AlignedBox2d& a, const Eigen::AlignedBox2d& b) {
+    return (a.intersection(b).sizes().array() > 0).all();
+}
+
 // Cuts the boundary by every area in LTLMoP's order and numbers the pieces: depth first,
 // each cell cut by the next area in sorted name order whose bounding box meets the cell's,
 // the part outside the area before the part inside. Only those areas are visited: each cell
@@ -145,8 +151,11 @@ private:
         if (c.next == cs.size()) return emit(c.shape, c.inside, count);
         const uint32_t depth = cs[c.next];
         const PolygonSet& area = in_.areas[order_[depth]].area;
+        // The difference is taken even where the two only touch: Boost.Geometry then returns the
+        // cell with its rings started elsewhere, and MP5 (convex_partition.h) depends on that start.
         PolygonSet outside = c.shape - area;
-        if (PolygonSet within = c.shape & area; !within.empty()) {
+        if (PolygonSet within = boxes_meet_inside(c.box, boxes_[depth]) ? c.shape & area : PolygonSet();
+            !within.empty()) {
             std::vector<uint32_t> inside = c.inside;
             inside.push_back(order_[depth]);
             stack.push_back(cell_of(std::move(within), std::move(inside), depth + 1, nullptr, index));
