@@ -10,11 +10,13 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 
 #include "spec/ltlmop/convex_partition.h"
 #include "spec/ltlmop/decomposition.h"
 #include "spec/ltlmop/locative_areas.h"
 #include "spec/ltlmop/python_dict_order.h"
+#include "tests/support/reference_decomposition.h"
 
 namespace gr1x::ltlmop {
 namespace {
@@ -225,6 +227,78 @@ TEST(Decomposition, ObstaclePiecesAreRemovedAndCutRegionsAroundThem) {
     EXPECT_TRUE(d.pieces_of[1].empty());
     for (const MapPiece& p : d.pieces) EXPECT_EQ(p.areas, (std::vector<uint32_t>{0}));
     EXPECT_GE(d.pieces.size(), 4u) << "the hall around the pillar is a ring";
+}
+
+// Piece by piece (names, areas, vertices in order), the areas' pieces and the adjacency.
+void expect_same(const Decomposition& got, const Decomposition& want) {
+    ASSERT_EQ(got.pieces.size(), want.pieces.size());
+    for (size_t i = 0; i < got.pieces.size(); ++i) {
+        EXPECT_EQ(got.pieces[i].name, want.pieces[i].name) << "piece " << i;
+        EXPECT_EQ(got.pieces[i].areas, want.pieces[i].areas) << want.pieces[i].name;
+        EXPECT_TRUE(got.pieces[i].shape.outer == want.pieces[i].shape.outer) << want.pieces[i].name;
+        EXPECT_TRUE(got.pieces[i].shape.holes == want.pieces[i].shape.holes) << want.pieces[i].name;
+    }
+    EXPECT_EQ(got.pieces_of, want.pieces_of);
+    EXPECT_EQ(got.adjacent, want.adjacent);
+}
+
+// `rows` x `rows` squares r<row>_<col> (sorted by name: r0_0, r0_1, r0_10, ..., r10_0, ...,
+// r1_0, ...) in a boundary with a margin of free space around them.
+DecompositionInput grid(int rows, bool convexify) {
+    DecompositionInput in{PolygonSet::of(rect(0, 0, 10.0 * rows + 10, 10.0 * rows + 10)), {}, convexify};
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < rows; ++c)
+            in.areas.push_back(
+                area("r" + std::to_string(r) + "_" + std::to_string(c), rect(5 + 10.0 * c, 5 + 10.0 * r, 10, 10)));
+    return in;
+}
+
+TEST(Decomposition, AGridIsCutAsTheStraightforwardComputationCutsIt) {
+    const DecompositionInput in = grid(12, false);
+    std::string why;
+    const auto want = test::reference_decomposition(in, why);
+    ASSERT_TRUE(want) << why;
+    ASSERT_EQ(want->pieces.size(), 145u) << "144 squares and the frame of free space";
+    EXPECT_EQ(want->adjacent.size(), 2u * 12 * 11 + 4 * 11) << "neighbours, and the frame with the squares on the edge";
+    expect_same(decompose(in), *want);
+    const Decomposition convex = decompose(grid(12, true));
+    ASSERT_EQ(convex.pieces.size(), 144u + 4u) << "the frame falls into four convex pieces";
+    for (size_t a = 0; a < in.areas.size(); ++a) {
+        ASSERT_EQ(convex.pieces_of[a].size(), 1u);
+        EXPECT_EQ(convex.pieces[convex.pieces_of[a][0]].name, want->pieces[want->pieces_of[a][0]].name);
+    }
+}
+
+// Rectangles that overlap in many ways, a triangle across them and an obstacle; no two
+// edges on one line, so that no cell touches itself at a vertex.
+DecompositionInput overlapping(unsigned seed) {
+    std::mt19937 rng(seed);
+    std::vector<double> xs;
+    std::vector<double> ys;
+    for (int k = 1; k < 60; ++k) xs.push_back(7.0 * k), ys.push_back(7.0 * k + 3);
+    std::shuffle(xs.begin(), xs.end(), rng);
+    std::shuffle(ys.begin(), ys.end(), rng);
+    DecompositionInput in{PolygonSet::of(rect(0, 0, 430, 430)), {}, false};
+    for (size_t k = 0; k < 12; ++k) {
+        const double x0 = std::min(xs[2 * k], xs[2 * k + 1]);
+        const double x1 = std::max(xs[2 * k], xs[2 * k + 1]);
+        const double y0 = std::min(ys[2 * k], ys[2 * k + 1]);
+        const double y1 = std::max(ys[2 * k], ys[2 * k + 1]);
+        in.areas.push_back(area("room" + std::to_string(k), rect(x0, y0, x1 - x0, y1 - y0), k == 5));
+    }
+    in.areas.push_back(area("ramp", {{1, 2}, {421, 118}, {97, 409}}));
+    return in;
+}
+
+TEST(Decomposition, OverlappingRegionsAreCutAsTheStraightforwardComputationCutsThem) {
+    for (const unsigned seed : {1U, 2U, 3U}) {
+        const DecompositionInput in = overlapping(seed);
+        std::string why;
+        const auto want = test::reference_decomposition(in, why);
+        ASSERT_TRUE(want) << why << " (seed " << seed << ")";
+        EXPECT_GT(want->pieces.size(), 2 * in.areas.size()) << "seed " << seed;
+        expect_same(decompose(in), *want);
+    }
 }
 
 TEST(LocativeAreas, BetweenTwoSquaresIsTheGapAndNearCoversTheRegionAndItsMargin) {
