@@ -239,6 +239,27 @@ TEST(LtlmopRegionsFile, LegacyRegionsAndAdjacencyFromIdenticalFaces) {
     EXPECT_EQ(warnings.size(), 1u);
 }
 
+TEST(LtlmopRegionsFile, AGridWithoutTransitionsIsAdjacentAlongItsRowsAndColumns) {
+    constexpr uint32_t kRows = 12;
+    std::string text = "Regions:\n[";
+    for (uint32_t k = 0; k < kRows * kRows; ++k)
+        text += std::string(k == 0 ? "" : ",\n") + R"({"name": "c)" + std::to_string(k) +
+                R"(", "type": "rect", "position": [)" + std::to_string(10 * (k % kRows)) + ", " +
+                std::to_string(10 * (k / kRows)) + R"(], "size": [10, 10]})";
+    text += "]\n";
+    const RegionsFile f = parse_regions_file(text, "grid.regions");
+    ASSERT_FALSE(f.has_transitions);
+    const RobotRegions robot = robot_regions(f);
+    ASSERT_EQ(robot.names.size(), kRows * kRows);
+    std::vector<std::pair<uint32_t, uint32_t>> want;  // corners touch at a point only
+    for (uint32_t k = 0; k < kRows * kRows; ++k) {
+        if (k % kRows + 1 < kRows) want.emplace_back(k, k + 1);
+        if (k + kRows < kRows * kRows) want.emplace_back(k, k + kRows);
+    }
+    for (uint32_t k = 0; k < kRows * kRows; ++k) ASSERT_EQ(robot.names[k], "c" + std::to_string(k));
+    EXPECT_EQ(adjacency(f, robot), want);
+}
+
 TEST(LtlmopRegionsFile, HoleEdgesCountForAdjacency) {
     const std::string text = R"(Regions:
 [{"name": "yard", "type": "poly", "position": [0, 0], "size": [30, 30],

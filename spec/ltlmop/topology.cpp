@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "spec/ltlmop/box_index.h"
+
 namespace gr1x::ltlmop {
 
 namespace {
@@ -39,13 +41,26 @@ bool share_face(const std::vector<Face>& a, const std::vector<Face>& b) {
     return false;
 }
 
+Eigen::AlignedBox2d box_of(const std::vector<Face>& faces) {
+    Eigen::AlignedBox2d b;
+    for (const Face& f : faces) b.extend(f[0]), b.extend(f[1]);
+    if (!b.isEmpty()) b = Eigen::AlignedBox2d(b.min().array() - kTolerance, b.max().array() + kTolerance);
+    return b;
+}
+
+// Only regions whose boxes (widened by the tolerance) meet can share a face.
 std::vector<std::pair<uint32_t, uint32_t>> from_faces(const RegionsFile& map, const RobotRegions& robot) {
     std::vector<std::vector<Face>> fs;
-    for (const uint32_t i : robot.file_index) fs.push_back(faces(map.regions[i]));
+    std::vector<Eigen::AlignedBox2d> boxes;
+    for (const uint32_t i : robot.file_index) {
+        fs.push_back(faces(map.regions[i]));
+        boxes.push_back(box_of(fs.back()));
+    }
+    const BoxIndex index(boxes);
     std::vector<std::pair<uint32_t, uint32_t>> out;
     for (uint32_t a = 0; a < fs.size(); ++a)
-        for (uint32_t b = a + 1; b < fs.size(); ++b)
-            if (share_face(fs[a], fs[b])) out.emplace_back(a, b);
+        for (const uint32_t b : index.meeting(boxes[a]))
+            if (b > a && share_face(fs[a], fs[b])) out.emplace_back(a, b);
     return out;
 }
 
@@ -71,14 +86,18 @@ std::string describe(const Workspace& ws, uint32_t p, const std::vector<uint32_t
     return s;
 }
 
-// Where the piece is defined: its first region's definition, or the boundary's.
-SourcePos position_of(const Workspace& ws, const RegionsFile& map, uint32_t p) {
-    const auto& regions = ws.pieces[p].regions;
-    for (const uint32_t r : regions)
-        if (const auto i = map.find(ws.regions[r].name)) return map.regions[*i].pos;
+// Where free space is defined: the boundary's definition.
+SourcePos boundary_position(const RegionsFile& map) {
     for (const auto& r : map.regions)
         if (is_boundary(r.name)) return r.pos;
     return SourcePos{map.path, map.regions_line, 0};
+}
+
+// Where the piece is defined: its first region's definition, or `free_space`.
+SourcePos position_of(const Workspace& ws, const RegionsFile& map, uint32_t p, const SourcePos& free_space) {
+    for (const uint32_t r : ws.pieces[p].regions)
+        if (const auto i = map.find(ws.regions[r].name)) return map.regions[*i].pos;
+    return free_space;
 }
 
 }  // namespace
@@ -91,13 +110,14 @@ std::vector<Conjunct> topology_conjuncts(const Workspace& ws, const RegionsFile&
     std::vector<Conjunct> out;
     const uint32_t loc = ws.location_var;
     const auto neighbours = ws.neighbour_lists();
+    const SourcePos free_space = boundary_position(map);
     for (uint32_t r = 0; r < ws.pieces.size(); ++r) {
         std::vector<Formula> moves{Formula::equals({loc, true}, static_cast<int32_t>(r))};
         for (const uint32_t n : neighbours[r]) moves.push_back(Formula::equals({loc, true}, static_cast<int32_t>(n)));
         Provenance p;
         p.part = Part::SysTrans;
         p.origin = Origin::Topology;
-        p.pos = position_of(ws, map, r);
+        p.pos = position_of(ws, map, r, free_space);
         p.sentence = describe(ws, r, neighbours[r]);
         p.region = ws.pieces[r].label;
         out.push_back(Conjunct{
