@@ -3,13 +3,7 @@
 #include <algorithm>
 #include <utility>
 
-// Boost.Geometry's envelope code trips GCC's maybe-uninitialized analysis (a false alarm).
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <boost/geometry/geometries/box.hpp>
-#include <boost/geometry/geometries/point.hpp>
-#include <boost/geometry/index/rtree.hpp>
-#pragma GCC diagnostic pop
+#include "spec/ltlmop/boost_geometry.h"
 
 namespace gr1x::ltlmop {
 

@@ -4,12 +4,7 @@
 #include <stdexcept>
 #include <typeinfo>
 
-// Boost.Geometry's envelope code trips GCC's maybe-uninitialized analysis (a false alarm).
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <boost/geometry.hpp>
-#include <boost/geometry/geometries/point_xy.hpp>
-#pragma GCC diagnostic pop
+#include "spec/ltlmop/boost_geometry.h"
 
 namespace gr1x::ltlmop {
 
