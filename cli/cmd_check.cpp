@@ -63,7 +63,7 @@ void print_text(const Gr1Spec& spec, const SolveResult& r) {
     }
 }
 
-int run_check(const CommonOptions& o, bool exact) {
+int run_check(const CommonOptions& o, bool exact, bool stop_at_deadlock) {
     const auto start = std::chrono::steady_clock::now();
     const Gr1Spec spec = load(o);
     RunStats run;
@@ -71,6 +71,7 @@ int run_check(const CommonOptions& o, bool exact) {
     SolveOptions so = solve_options(o);
     so.diagnose = true;
     so.exact_counts = exact;
+    so.stop_at_forced_deadlock = stop_at_deadlock;
     const SolveResult r = solve(spec, so);
     clear_progress(so);
     run.solve = r.stats;
@@ -98,7 +99,11 @@ Command add_check(CLI::App& app) {
     cmd->add_flag("--exact-counts", *exact,
                   "compute the whole winning region (no early exit) so that the counts equal slugs' "
                   "--analyzeInitialPositions --restrictToReachableStates");
-    return {cmd, [o, exact] { return run_check(*o, *exact); }};
+    auto stop = std::make_shared<bool>(false);
+    cmd->add_flag("--stop-at-deadlock", *stop,
+                  "stop building the game as soon as the environment can force a deadlock from the start "
+                  "on the part built (decides such specs early; costs up to about 1.6x on others)");
+    return {cmd, [o, exact, stop] { return run_check(*o, *exact, *stop); }};
 }
 
 }  // namespace gr1x::cli

@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "solver/forced_deadlock.h"
 #include "solver/lost_states.h"
 #include "solver/move_product.h"
 #include "solver/state_table.h"
@@ -169,6 +170,7 @@ public:
         for (const uint32_t v : states_.numbered())
             (spec.variables[v].player == Player::Env ? env_numbered_ : sys_numbered_).push_back(v);
         collapse_unread(spec);
+        if (options.stop_at_forced_deadlock) watch_.emplace(*options.stop_at_forced_deadlock);
         const auto env_trans = pieces(spec, Part::EnvTrans);
         const auto sys_trans = pieces(spec, Part::SysTrans);
         if (options.prune_lost_states) lost_ = lost_states(env_trans, sys_trans, a_.env_vars, domains_, kMaxChecks);
@@ -194,13 +196,19 @@ public:
 
     Arena build() {
         add_initial_states();
-        uint64_t look_at = options_.first_look;  // in edges: each look costs one pass over them
         for (uint32_t s = 0; s < states_.size(); ++s) {
+            const uint32_t first = a_.num_moves();
             expand(s);
-            if (a_.edge_target.size() < look_at || !options_.stop_at_forced_deadlock) continue;
-            look_at = 2 * a_.edge_target.size();
-            if (some_move_without_reply_ && deadlock_forced(*options_.stop_at_forced_deadlock)) break;
+            if (!watch_) continue;
+            if (watch_->watching()) {
+                watch_->expanded(a_, s, first, a_.num_moves());
+            } else if (some_move_without_reply_) {
+                watch_->start(a_, s + 1);
+                if (!watch_->watching()) watch_.reset();
+            }
+            if (watch_ && watch_->initial_condition_lost()) break;
         }
+        watch_.reset();
         a_.expanded = static_cast<uint32_t>(explored_);
         while (a_.move_begin.size() < states_.size()) a_.move_begin.push_back(a_.num_moves());  // not expanded
         finish();
@@ -299,6 +307,7 @@ private:
         if (env_moves_.solve(slots)) {
             env_moves_.for_each(slots, [&] {
                 a_.move_state.push_back(s);
+                if (watch_ && watch_->watching()) watch_->add_move();
                 a_.move_input.push_back(intern_input(next));
                 a_.edge_begin.push_back(static_cast<uint32_t>(a_.edge_target.size()));
                 if (!lost_.won.empty() && won_moves_.solve(slots)) {
@@ -314,53 +323,6 @@ private:
         }
         ++explored_;
         tick();
-    }
-
-    /*------------------------------------------------------------------------------------
-     | Can the environment force a deadlock from the initial condition on the states
-     | expanded so far, the others counted as won by the system? The environment's
-     | attractor to the moves without reply, backward over the edges built so far (a
-     | counting sort by target gives each state its incoming moves, once per edge).
-     | Pre: the states [0, explored_) are expanded, no other is.
-     *----------------------------------------------------------------------------------*/
-    bool deadlock_forced(InitSemantics init) {
-        const uint32_t n = states_.size();
-        const uint32_t moves = a_.num_moves();
-        const auto edges = static_cast<uint32_t>(a_.edge_target.size());
-        budget_.need(working_bytes(), (uint64_t{n} * 2 + moves + edges) * 4 + n / 8,
-                     [this] { return "while looking for a forced deadlock " + how_far(); });
-        const auto edge_end = [&](uint32_t m) { return m + 1 < moves ? a_.edge_begin[m + 1] : edges; };
-        PodVector<uint32_t> begin(size_t{n} + 1, 0);
-        for (const uint32_t t : a_.edge_target) ++begin[t + 1];
-        for (uint32_t t = 0; t < n; ++t) begin[t + 1] += begin[t];
-        PodVector<uint32_t> into(edges);  // the moves of the edges into each state, by target
-        PodVector<uint32_t> fill(begin.begin(), begin.end() - 1);
-        PodVector<uint32_t> open(moves);  // the edges of each move not yet into a lost state
-        PodVector<uint32_t> queue;
-        Bitset lost(n);
-        for (uint32_t m = 0; m < moves; ++m) {
-            for (uint32_t e = a_.edge_begin[m]; e < edge_end(m); ++e) into[fill[a_.edge_target[e]]++] = m;
-            open[m] = edge_end(m) - a_.edge_begin[m];
-            const uint32_t s = a_.move_state[m];
-            if (open[m] == 0 && !lost.test(s)) {
-                lost.set(s);
-                queue.push_back(s);
-            }
-        }
-        for (size_t head = 0; head < queue.size(); ++head) {
-            const uint32_t t = queue[head];
-            for (uint32_t k = begin[t]; k < begin[t + 1]; ++k) {
-                const uint32_t m = into[k];
-                const uint32_t s = a_.move_state[m];
-                if (--open[m] == 0 && !lost.test(s)) {
-                    lost.set(s);
-                    queue.push_back(s);
-                }
-            }
-        }
-        Bitset won(n, true);
-        lost.for_each([&](uint32_t s) { won.reset(s); });
-        return !initial_condition_holds(a_, won, init);
     }
 
     // The successors of one move: (x', y') for each reply y'.
@@ -380,6 +342,7 @@ private:
     void add_edge(uint32_t target) {
         const auto e = static_cast<uint32_t>(a_.edge_target.size());
         a_.edge_target.push_back(target);
+        if (watch_ && watch_->watching()) watch_->add_edge(a_.num_moves() - 1, target);
         for (auto& g : edge_goals_) {
             if (e / 64 >= g.words.size()) g.words.push_back(0);
             if (g.formula->eval(slots_.data())) g.words[e / 64] |= uint64_t{1} << (e % 64);
@@ -397,7 +360,7 @@ private:
         uint64_t b = a_.bytes() + a_.edge_target.size() * 4 + states_.bytes_after(4096) + inputs_.bytes_after(4096) +
                      env_moves_.cache_bytes() + sys_moves_.cache_bytes() + won_moves_.cache_bytes() + group_of_.bytes();
         for (const auto& g : edge_goals_) b += g.words.capacity() * 8;
-        return b;
+        return b + (watch_ ? watch_->bytes() : 0);
     }
 
     [[nodiscard]] std::string how_far() const {
@@ -519,6 +482,7 @@ private:
     PodVector<uint32_t> group_of_;  // while the initial states are enumerated
     uint64_t explored_ = 0;
     bool some_move_without_reply_ = false;  // a deadlock to force is known
+    std::optional<ForcedDeadlock> watch_;   // ArenaOptions::stop_at_forced_deadlock, once there is one
     uint64_t ticks_ = 0;
     std::chrono::steady_clock::time_point last_progress_;
 };

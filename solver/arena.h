@@ -84,11 +84,10 @@ struct ArenaOptions {
     bool prune_lost_states = false;
     // Stop expanding once the environment can force a deadlock from the initial condition
     // (under this semantics) on the states expanded so far, counting the others as won by the
-    // system: beyond them the system can only do worse. Looked at once `first_look` edges
-    // are built, then whenever their number doubles, and only once some move has no reply.
-    // The arena is then partial (Arena::complete()).
+    // system: beyond them the system can only do worse. Watched from the first move without
+    // reply on, state by state (forced_deadlock.h). The arena is then partial
+    // (Arena::complete()).
     std::optional<InitSemantics> stop_at_forced_deadlock;
-    uint64_t first_look = 1U << 16;
 };
 
 // The variables whose current value no transition or goal of `spec` reads.

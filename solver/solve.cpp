@@ -64,7 +64,6 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const Resour
     ao.drop_unread_variables = options.drop_unread_variables && verdict_only;
     ao.prune_lost_states = options.prune_lost_states && verdict_only;
     if (options.stop_at_forced_deadlock && verdict_only) ao.stop_at_forced_deadlock = init;
-    ao.first_look = options.first_look_edges;
     Arena arena = build_arena(spec, ao, budget);
     if (!arena.complete() && options.diagnose && !cooperatively_satisfiable(arena, init)) {
         // The part built cannot tell an unsatisfiable spec from an unrealizable one.

@@ -40,8 +40,8 @@ struct SolveOptions {
     // Likewise, stop building the arena once the environment can force a deadlock from the
     // initial condition on the states built so far (ArenaOptions::stop_at_forced_deadlock):
     // the verdict and its kind (a deadlock) are known; the counts then cover the part built.
-    bool stop_at_forced_deadlock = true;
-    uint64_t first_look_edges = 1U << 16;           // ArenaOptions::first_look
+    // Off by default: watching costs about as much again per edge as building it.
+    bool stop_at_forced_deadlock = false;
     std::function<void(const Progress&)> progress;  // called about once a second, may be empty
 };
 

@@ -175,15 +175,15 @@ TEST(DifferentialRandom, LostStatePruningKeepsVerdictAndDiagnosis) {
     EXPECT_GT(applied, 150U) << "the pruning applied too rarely for this test to say much";
 }
 
-// What differs between solve() stopping at a forced deadlock (looking after every
-// doubling of the edges from the first) and solve() building the whole arena, or with the
+// What differs between solve() stopping at a forced deadlock and solve() building the
+// whole arena, or with the
 // reference's verdict; "" when nothing. `stopped`: the build stopped early.
 std::string early_stop_disagreement(const Gr1Spec& spec, const ReferenceResult& ref, InitSemantics init,
                                     bool& stopped) {
     SolveOptions options;
     options.init = init;
     options.diagnose = true;
-    options.first_look_edges = 1;
+    options.stop_at_forced_deadlock = true;
     const SolveResult early = solve(spec, options);
     options.stop_at_forced_deadlock = false;
     const SolveResult whole = solve(spec, options);
