@@ -152,19 +152,23 @@ std::string pruning_disagreement(const Gr1Spec& spec, const ReferenceResult& ref
     return {};
 }
 
-// Leaving out the replies into lost states keeps the verdict (the reference's) and the
-// diagnosis (without the pruning's), on specs where it applies.
-TEST(DifferentialRandom, LostStatePruningKeepsVerdictAndDiagnosis) {
+// A check of one random spec under one semantics: what differs ("" when nothing), and
+// whether the option under test applied.
+using Disagreement = std::string (*)(const Gr1Spec&, const ReferenceResult&, InitSemantics, bool&);
+
+// `disagreement` over 1,500 random specs from `first_seed`, under both semantics: none may
+// differ, and the option must apply more than `min_applied` times.
+void expect_agreement(uint64_t first_seed, Disagreement disagreement, size_t min_applied) {
     size_t failures = 0;
     size_t applied = 0;
-    for (uint64_t seed = 300'000; seed < 301'500; ++seed) {
+    for (uint64_t seed = first_seed; seed < first_seed + 1'500; ++seed) {
         RandomSpecOptions opt;
         opt.transition_goals = seed % 2 == 0;
         const Gr1Spec spec = random_spec(seed, opt);
         const ReferenceResult ref = reference_solve(spec);
         for (InitSemantics init : {InitSemantics::EnvAllSysExists, InitSemantics::All}) {
             bool on = false;
-            const std::string what = pruning_disagreement(spec, ref, init, on);
+            const std::string what = disagreement(spec, ref, init, on);
             applied += on ? 1 : 0;
             if (!what.empty() && ++failures <= kShownFailures)
                 ADD_FAILURE() << "seed " << seed << ", init " << init_semantics_name(init) << ": " << what << '\n'
@@ -172,12 +176,18 @@ TEST(DifferentialRandom, LostStatePruningKeepsVerdictAndDiagnosis) {
         }
     }
     EXPECT_EQ(failures, 0U);
-    EXPECT_GT(applied, 150U) << "the pruning applied too rarely for this test to say much";
+    EXPECT_GT(applied, min_applied) << "the option applied too rarely for this test to say much";
+}
+
+// Leaving out the replies into lost states keeps the verdict (the reference's) and the
+// diagnosis (without the pruning's), on specs where it applies.
+TEST(DifferentialRandom, LostStatePruningKeepsVerdictAndDiagnosis) {
+    expect_agreement(300'000, pruning_disagreement, 150);
 }
 
 // What differs between solve() stopping at a forced deadlock and solve() building the
-// whole arena, or with the
-// reference's verdict; "" when nothing. `stopped`: the build stopped early.
+// whole arena, or with the reference's verdict; "" when nothing. `stopped`: the build
+// stopped early.
 std::string early_stop_disagreement(const Gr1Spec& spec, const ReferenceResult& ref, InitSemantics init,
                                     bool& stopped) {
     SolveOptions options;
@@ -201,24 +211,7 @@ std::string early_stop_disagreement(const Gr1Spec& spec, const ReferenceResult& 
 // Stopping the arena at a deadlock the environment forces keeps the verdict (the
 // reference's) and the kind of failure (the whole arena's).
 TEST(DifferentialRandom, StopAtForcedDeadlockKeepsVerdictAndKind) {
-    size_t failures = 0;
-    size_t stopped = 0;
-    for (uint64_t seed = 310'000; seed < 311'500; ++seed) {
-        RandomSpecOptions opt;
-        opt.transition_goals = seed % 2 == 0;
-        const Gr1Spec spec = random_spec(seed, opt);
-        const ReferenceResult ref = reference_solve(spec);
-        for (InitSemantics init : {InitSemantics::EnvAllSysExists, InitSemantics::All}) {
-            bool early = false;
-            const std::string what = early_stop_disagreement(spec, ref, init, early);
-            stopped += early ? 1 : 0;
-            if (!what.empty() && ++failures <= kShownFailures)
-                ADD_FAILURE() << "seed " << seed << ", init " << init_semantics_name(init) << ": " << what << '\n'
-                              << spec_text(spec);
-        }
-    }
-    EXPECT_EQ(failures, 0U);
-    EXPECT_GT(stopped, 100U) << "the build stopped early too rarely for this test to say much";
+    expect_agreement(310'000, early_stop_disagreement, 100);
 }
 
 // docs/SLUGS.md 2.4's edge-case table, through solve().
