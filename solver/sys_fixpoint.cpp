@@ -85,7 +85,8 @@ private:
     // environment's goals avoided. Ranks number the passes and the attractor's layers in
     // the order states enter Y: a state first held by nu X_i at rank r has cell i, and
     // every good edge of it leads to the goal, to a lower rank, or (avoiding J^e_i) to rank
-    // (r, i) again; a state of a layer has a move of good edges into lower ranks only.
+    // (r, i) again; every move of a state of a layer has a goal edge into Z or an edge into
+    // a lower rank.
     // Stops as soon as Y covers Z: what lies beyond can only matter outside Z.
     Bitset mu_y(const Bitset& z, uint32_t j, std::vector<uint32_t>* rank, std::vector<uint32_t>* cell) {
         const uint32_t n = a_.num_states();
@@ -169,7 +170,7 @@ private:
 
     /*------------------------------------------------------------------------------------
      | Adds to Y the robot's attractor of Y and of the goal edges into Z, one linear pass in
-     | breadth-first layers: a state with a move whose every edge is good (into Y, or a goal
+     | breadth-first layers: a state each of whose moves has a good edge (into Y, or a goal
      | edge into Z) joins, with rank `first` plus its layer and cell 0. When the only
      | environment goal is TRUE this alone is mu Y (nu X adds one layer per round). Pre: every
      | move of a state of Y has a good edge. Returns the last rank given (first - 1: none).
