@@ -2,9 +2,9 @@
 // guarantees than one solved member U: dropping a guarantee never hurts the robot, so U's
 // winning region stays winning, and a member is realizable when the robot can force each
 // of its starts into that region with the moves the member allows (the moves of U plus the
-// replies into that region that only the dropped safeties forbade). One backward attractor pass over U's arena,
-// no rebuild: the cheap necessity test of core minimization, where almost every check of
-// a large core is realizable.
+// replies into that region that only the dropped safeties forbade). One backward attractor
+// pass over U's arena, no rebuild: the cheap necessity test of core minimization, where
+// almost every check of a large core is realizable.
 #pragma once
 
 #include <cstdint>

@@ -22,6 +22,13 @@ BBox widened(const Eigen::AlignedBox2d& b, double margin) {
 
 }  // namespace
 
+Eigen::AlignedBox2d box_of(const std::vector<Segment>& segments, double tolerance) {
+    Eigen::AlignedBox2d b;
+    for (const Segment& s : segments) b.extend(s[0]), b.extend(s[1]);
+    if (!b.isEmpty()) b = Eigen::AlignedBox2d(b.min().array() - tolerance, b.max().array() + tolerance);
+    return b;
+}
+
 struct BoxIndex::Tree {
     bgi::rtree<Entry, bgi::rstar<16>> rtree;
 };

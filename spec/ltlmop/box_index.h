@@ -3,11 +3,18 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
 
 namespace gr1x::ltlmop {
+
+using Segment = std::array<Eigen::Vector2d, 2>;
+
+// The bounding box of `segments` widened by `tolerance` on every side (empty when there is
+// no segment).
+[[nodiscard]] Eigen::AlignedBox2d box_of(const std::vector<Segment>& segments, double tolerance);
 
 class BoxIndex {
 public:

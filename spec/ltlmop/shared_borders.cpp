@@ -11,7 +11,7 @@ namespace gr1x::ltlmop {
 namespace {
 
 using V2 = Eigen::Vector2d;
-using Edge = std::array<V2, 2>;
+using Edge = Segment;
 
 std::vector<Edge> edges_of(const Shape& s) {
     std::vector<Edge> out;
@@ -42,13 +42,6 @@ bool share(const Edge& e, const Edge& f, double tol) {
     const double lo = std::max(0.0, std::min(f0, f1));
     const double hi = std::min(e1, std::max(f0, f1));
     return hi - lo > tol;
-}
-
-Eigen::AlignedBox2d box_of(const std::vector<Edge>& edges, double tol) {
-    Eigen::AlignedBox2d b;
-    for (const Edge& e : edges) b.extend(e[0]), b.extend(e[1]);
-    if (!b.isEmpty()) b = Eigen::AlignedBox2d(b.min() - V2(tol, tol), b.max() + V2(tol, tol));
-    return b;
 }
 
 }  // namespace

@@ -8,7 +8,7 @@ namespace gr1x::ltlmop {
 
 namespace {
 
-using Face = std::array<Eigen::Vector2d, 2>;
+using Face = Segment;
 constexpr double kTolerance = 1e-6;
 
 bool same_point(const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
@@ -41,20 +41,13 @@ bool share_face(const std::vector<Face>& a, const std::vector<Face>& b) {
     return false;
 }
 
-Eigen::AlignedBox2d box_of(const std::vector<Face>& faces) {
-    Eigen::AlignedBox2d b;
-    for (const Face& f : faces) b.extend(f[0]), b.extend(f[1]);
-    if (!b.isEmpty()) b = Eigen::AlignedBox2d(b.min().array() - kTolerance, b.max().array() + kTolerance);
-    return b;
-}
-
 // Only regions whose boxes (widened by the tolerance) meet can share a face.
 std::vector<std::pair<uint32_t, uint32_t>> from_faces(const RegionsFile& map, const RobotRegions& robot) {
     std::vector<std::vector<Face>> fs;
     std::vector<Eigen::AlignedBox2d> boxes;
     for (const uint32_t i : robot.file_index) {
         fs.push_back(faces(map.regions[i]));
-        boxes.push_back(box_of(fs.back()));
+        boxes.push_back(box_of(fs.back(), kTolerance));
     }
     const BoxIndex index(boxes);
     std::vector<std::pair<uint32_t, uint32_t>> out;
