@@ -214,6 +214,32 @@ TEST(Cli, ReadingWarningsArePrintedByEveryCommand) {
     }
 }
 
+// check --stop-at-deadlock: the robot must count y round 0..3 and the environment may not
+// set a twice in a row at y = 3 without leaving it no reply, so the environment forces a
+// deadlock (a at y = 2 and again at y = 3). The build stops after the cycle of y is
+// expanded (the cooperative question is then settled) and before the state (y = 0, a),
+// with the verdict, kind and summary of the whole game.
+TEST(Cli, StopAtDeadlockKeepsTheVerdictAndSaysHowFarItBuilt) {
+    const std::string spec = temp("gr1x_cli_stop.structuredslugs");
+    std::ofstream(spec) << "[INPUT]\na\n[OUTPUT]\ny:0...3\n[ENV_INIT]\n!a\n[SYS_INIT]\ny = 0\n[SYS_TRANS]\n"
+                           "y' = y + 1 | (y = 3 & y' = 0)\n!(a & a' & y = 3)\n";
+    const auto whole = gr1x("check -q --json " + spec);
+    const auto early = gr1x("check -q --json --stop-at-deadlock " + spec);
+    ASSERT_EQ(whole.exit_code, 20) << whole.output;
+    ASSERT_EQ(early.exit_code, 20) << early.output;
+    const auto w = nlohmann::json::parse(whole.output);
+    const auto e = nlohmann::json::parse(early.output);
+    EXPECT_EQ(e["kind"], "deadlock");
+    for (const char* key : {"verdict", "kind", "unsatisfiable", "summary"}) EXPECT_EQ(e[key], w[key]) << key;
+    EXPECT_EQ(w["stats"]["expanded_states"], 8);
+    EXPECT_EQ(w["stats"]["states"], 8);
+    EXPECT_EQ(e["stats"]["expanded_states"], 7) << early.output;
+    const auto text =
+        test::run_command(test::gr1x_binary() + " check --stats --stop-at-deadlock " + spec + " 2>&1", false);
+    EXPECT_NE(text.output.find("(stopped at a forced deadlock after expanding 7 states)"), std::string::npos)
+        << text.output;
+}
+
 TEST(Cli, BadInputNamesFileAndLineWithExitCode2) {
     const std::string bad = temp("gr1x_cli_bad.structuredslugs");
     std::ofstream(bad) << "[INPUT]\na\n[OUTPUT]\nb\n[SYS_TRANS]\nb' -> nope\n";
