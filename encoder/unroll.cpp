@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "solver/lost_states.h"
+
 namespace gr1x::encoder {
 
 std::vector<GroupId> add_safety_groups(Cnf& cnf, const Gr1Spec& spec, const UnrollOptions& options) {
@@ -23,6 +25,18 @@ std::vector<uint32_t> conjuncts_of(const Cnf& cnf, const std::vector<GroupId>& g
     std::vector<uint32_t> out;
     out.reserve(groups.size());
     for (const GroupId g : groups) out.push_back(cnf.group(g).conjunct);
+    return out;
+}
+
+std::vector<std::optional<Formula>> lost_reply_closures(const Gr1Spec& spec) {
+    std::vector<Formula> env_now;
+    for (const auto& c : spec.part(Part::EnvTrans)) env_now.push_back(current_state_part(c.formula));
+    const Formula env_moves = Formula::conj(std::move(env_now));
+    std::vector<std::optional<Formula>> out;
+    for (const auto& c : spec.part(Part::SysTrans)) {
+        const Formula now = current_state_part(c.formula);
+        out.push_back(now.is_true() ? std::nullopt : std::optional<Formula>(Formula::negate(env_moves) | now));
+    }
     return out;
 }
 
@@ -48,6 +62,11 @@ Unrolling unroll_deadlock(const Gr1Spec& spec, const Valuation& state, const Val
     u.group_of_conjunct = add_safety_groups(enc.cnf(), spec, options);
     const auto& conjuncts = spec.part(Part::SysTrans);
     for (uint32_t i = 0; i < conjuncts.size(); ++i) enc.add(conjuncts[i].formula, 0, u.group_of_conjunct[i]);
+    if (options.lost_replies_closed) {
+        const auto closures = lost_reply_closures(spec);
+        for (uint32_t i = 0; i < conjuncts.size(); ++i)
+            if (closures[i]) enc.add(*closures[i], 1, u.group_of_conjunct[i]);
+    }
     return u;
 }
 

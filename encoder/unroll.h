@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "encoder/cnf.h"
@@ -21,6 +22,10 @@ struct UnrollOptions {
     // Origin::Topology to treat the workspace as fixed; by default every conjunct is a group
     // and the MUS tries topology groups for removal last).
     std::vector<Origin> hard_origins;
+    // The counterstrategy omits the replies into lost states (Counterstrategy::
+    // omits_lost_replies): the queries that ask for a reply (deadlock, closure) also read, at
+    // the reply's state, each safety's lost-reply closure (lost_reply_closures) in its group.
+    bool lost_replies_closed = false;
 };
 
 // An encoded query: UNSAT with every group means the situation cannot be escaped.
@@ -39,12 +44,19 @@ struct Unrolling {
 // The conjunct indices (within Part::SysTrans) of `groups`.
 [[nodiscard]] std::vector<uint32_t> conjuncts_of(const Cnf& cnf, const std::vector<GroupId>& groups);
 
+// Per system safety conjunct c: `!E | c_now`, with c_now the part of c that reads only the
+// current state and E the environment's such part of rho_e (solver/lost_states.h); none when
+// c has no such part. At the state a reply leads to, it fails exactly where the environment
+// can move and c forbids every move of the system: such a reply loses at once.
+[[nodiscard]] std::vector<std::optional<Formula>> lost_reply_closures(const Gr1Spec& spec);
+
 // System goal `k`; TRUE for k == 0 when the spec has no system goal. Throws std::out_of_range.
 [[nodiscard]] Formula system_goal(const Gr1Spec& spec, uint32_t k);
 
 // psi_dead(q, x'): the state q at step 0 and the environment part of `input` at step 1 as
-// hard unit clauses, every system safety conjunct at step 0 as its group. UNSAT iff the
-// system has no legal reply to `input` in `state`; the group-MUS names the safeties that
+// hard unit clauses, every system safety conjunct at step 0 as its group (with
+// lost_replies_closed, also its lost-reply closure at step 1). UNSAT iff the system has no
+// legal reply to `input` in `state` (that does not lose at once); the group-MUS names the safeties that
 // forbid every reply. A model's step-1 valuation (Encoding::decode) is a legal reply.
 [[nodiscard]] Unrolling unroll_deadlock(const Gr1Spec& spec, const Valuation& state, const Valuation& input,
                                         const UnrollOptions& options = {}, ResourceBudget* budget = nullptr);

@@ -127,6 +127,10 @@ private:
             }
             cnf().add_clause({-n, residue(c)}, group, 0);
         }
+        for (uint32_t c = 0; c < closures_.size(); ++c)
+            if (closures_[c])
+                if (const Lit l = lost_reply_literal(c, node.input); l != 0)
+                    cnf().add_clause({-n, l}, out_.unrolling.group_of_conjunct[c], 0);
         std::set<Valuation> replies;
         for (const uint32_t s : node.successors) replies.insert(reply_of(cs_.nodes[s].state));
         for (const auto& r : replies) cnf().add_clause(differs({-n}, r, 0), kHard, 0);
@@ -161,10 +165,29 @@ private:
         return it->second;
     }
 
+    // Conjunct c's lost-reply closure at the state a reply leads to from a node with `input`
+    // (the environment's values known, the reply's free at step 0), shared by the nodes that
+    // agree on what it reads; 0 when it holds whatever the reply.
+    Lit lost_reply_literal(uint32_t c, const Valuation& input) {
+        const Formula& closure = *closures_[c];
+        std::vector<int32_t> key{static_cast<int32_t>(c)};
+        for (const VarRef r : closure.support())
+            if (spec_.variables[r.var].player == Player::Env) key.push_back(input.at(r.var));
+        const auto [it, inserted] = lost_reply_lits_.try_emplace(std::move(key), 0);
+        if (!inserted) return it->second;
+        const Formula f = partially_evaluate(closure, [&](VarRef r) {
+            return spec_.variables[r.var].player == Player::Env ? std::optional<int32_t>(input.at(r.var))
+                                                                : std::nullopt;
+        });
+        if (!f.is_true()) it->second = enc().literal(f, 0, out_.unrolling.group_of_conjunct[c]);
+        return it->second;
+    }
+
     // Compiles every system safety conjunct and indexes those guarded by a known slot
     // (`region = r -> ...`, `door' -> ...`): a node meets few of them.
     void add_safeties() {
         out_.unrolling.group_of_conjunct = add_safety_groups(cnf(), spec_, options_);
+        if (options_.lost_replies_closed) closures_ = lost_reply_closures(spec_);
         const uint32_t vars = num_vars();
         known_.assign(2 * size_t{vars}, true);
         for (const uint32_t y : sys_) known_[vars + y] = false;
@@ -198,6 +221,8 @@ private:
             if (p.origin == Origin::User) out_.init_group[c] = cnf().add_group(p, c);
             enc().add(inits[c].formula, 0, out_.init_group[c], w);
         }
+        for (uint32_t c = 0; c < closures_.size(); ++c)  // a start the system has lost at once
+            if (closures_[c]) enc().add(*closures_[c], 0, out_.unrolling.group_of_conjunct[c], w);
     }
 
     const Gr1Spec& spec_;
@@ -211,8 +236,10 @@ private:
     std::vector<uint32_t> unguarded_;
     std::vector<bool> known_;     // per slot: known at a node (current values, the environment's next)
     std::vector<int32_t> slots_;  // the node being encoded
-    std::map<std::vector<int32_t>, Lit> residues_;  // (conjunct, known slots it reads) -> literal
-    MemoryCharge charge_;                           // the maps above, while building
+    std::map<std::vector<int32_t>, Lit> residues_;         // (conjunct, known slots it reads) -> literal
+    std::vector<std::optional<Formula>> closures_;         // per SysTrans conjunct (lost_replies_closed only)
+    std::map<std::vector<int32_t>, Lit> lost_reply_lits_;  // (conjunct, input values its closure reads) -> literal
+    MemoryCharge charge_;                                  // the maps above, while building
 };
 
 }  // namespace

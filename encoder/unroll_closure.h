@@ -14,6 +14,10 @@
 //          holds, so the CNF follows the nodes, not nodes x conjuncts;
 //   hard   n[q] -> the reply is that of no successor of q (a deadlock node has none, so
 //          any legal reply there is an escape).
+// With UnrollOptions::lost_replies_closed (the counterstrategy omits the replies into lost
+// states), also, in c's group, n[q] -> c's lost-reply closure (encoder/unroll.h) at the
+// state the reply leads to, and init -> the closure at the start: such replies and starts
+// lose at once and are no escape.
 // With an initial input x0 and the initial nodes I (env-all-sys-exists: the counterstrategy
 // answers every start (x0, y); I may be empty when no y is allowed), a second world,
 // selected by the literal `init`:

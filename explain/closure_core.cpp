@@ -6,6 +6,7 @@
 
 #include "encoder/mus.h"
 #include "encoder/sat.h"
+#include "encoder/unroll.h"
 #include "encoder/unroll_closure.h"
 #include "explain/core_check.h"
 #include "explain/deadlock_core.h"
@@ -74,11 +75,32 @@ std::vector<uint32_t> cycle_nodes(const Counterstrategy& cs, const NodeGraph& g,
     return out;
 }
 
-// Does the labelled arena, keeping the core `k`, let the robot answer only as the
-// counterstrategy does at the closed nodes, and (with an initial input) start only where it
-// does? The same question as the closure query, answered by the solver's own arena.
-bool answers_on_arena(const LabelledArena& arena, const KeptConjuncts& k, const Counterstrategy& cs,
+// With cs.omits_lost_replies: per SysTrans conjunct, its lost-reply closure when the core
+// keeps it (its `core` safeties and every conjunct not of the user's); none otherwise.
+std::vector<std::optional<Formula>> kept_closures(const Gr1Spec& spec, const Counterstrategy& cs,
+                                                  const std::vector<uint32_t>& core) {
+    if (!cs.omits_lost_replies) return {};
+    auto closures = encoder::lost_reply_closures(spec);
+    const auto& trans = spec.part(Part::SysTrans);
+    for (uint32_t c = 0; c < closures.size(); ++c)
+        if (trans[c].provenance.origin == Origin::User && !std::binary_search(core.begin(), core.end(), c))
+            closures[c].reset();
+    return closures;
+}
+
+// Does the state `v` fail one of `closures` (the system has lost it at once)?
+bool lost_at_once(const std::vector<std::optional<Formula>>& closures, const Valuation& v) {
+    return std::any_of(closures.begin(), closures.end(), [&](const auto& f) { return f && !holds(*f, v, v); });
+}
+
+// Does the labelled arena, keeping the core `k` (the safeties `core`), let the robot answer
+// only as the counterstrategy does at the closed nodes, and (with an initial input) start
+// only where it does? The same question as the closure query, answered by the solver's own
+// arena: replies and starts that the counterstrategy omits as lost count as answered.
+bool answers_on_arena(const Gr1Spec& spec, const LabelledArena& arena, const KeptConjuncts& k,
+                      const std::vector<uint32_t>& core, const Counterstrategy& cs,
                       const encoder::ClosureQuery& query) {
+    const auto closures = kept_closures(spec, cs, core);
     std::set<std::pair<Valuation, Valuation>> seen;
     for (const uint32_t q : query.nodes) {
         const CounterNode& node = cs.nodes[q];
@@ -88,13 +110,13 @@ bool answers_on_arena(const LabelledArena& arena, const KeptConjuncts& k, const 
         std::set<Valuation> answered;
         for (const uint32_t s : node.successors) answered.insert(cs.nodes[s].state);
         for (const auto& r : *replies)
-            if (answered.count(r) == 0) return false;
+            if (answered.count(r) == 0 && !lost_at_once(closures, r)) return false;
     }
     if (!query.initial_input) return true;
     std::set<Valuation> answered;
     for (const uint32_t q : query.initial) answered.insert(cs.nodes[q].state);
     for (const auto& s : arena.starts(k, *query.initial_input))
-        if (answered.count(s) == 0) return false;
+        if (answered.count(s) == 0 && !lost_at_once(closures, s)) return false;
     return true;
 }
 
@@ -129,6 +151,7 @@ ClosureOutcome explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs
     // The deadlock witnesses below still name the adjacencies they rely on.
     encoder::UnrollOptions uo;
     uo.hard_origins = {Origin::Topology};
+    uo.lost_replies_closed = cs.omits_lost_replies;
     const encoder::ClosureUnrolling u = encoder::unroll_closure(spec, cs, query, uo, budget);
     const encoder::Cnf& cnf = u.unrolling.encoding.cnf();
     count_query(e, cnf.clauses().size());
@@ -177,7 +200,7 @@ ClosureOutcome explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs
         return out;
     }
     const std::optional<KeptConjuncts> k = oracle.kept(keep);
-    if (k && answers_on_arena(*oracle.labelled(), *k, cs, query)) {
+    if (k && answers_on_arena(spec, *oracle.labelled(), *k, e.core.safety, cs, query)) {
         oracle.record(keep, false);
         out.checked = true;
     } else {

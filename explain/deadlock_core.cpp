@@ -10,11 +10,13 @@
 
 namespace gr1x {
 
-DeadlockMus deadlock_mus(const Gr1Spec& spec, const Valuation& state, const Valuation& input,
+DeadlockMus deadlock_mus(const Gr1Spec& spec, const Valuation& state, const Valuation& input, bool lost_replies_closed,
                          const std::optional<std::vector<uint32_t>>& within,
                          const std::function<void(const encoder::Cnf&, const std::vector<encoder::GroupId>&)>& on_core,
                          ResourceBudget* budget) {
-    const encoder::Unrolling u = encoder::unroll_deadlock(spec, state, input, {}, budget);
+    encoder::UnrollOptions uo;
+    uo.lost_replies_closed = lost_replies_closed;
+    const encoder::Unrolling u = encoder::unroll_deadlock(spec, state, input, uo, budget);
     encoder::MusOptions mo;
     if (within) {
         mo.groups.emplace();
@@ -52,7 +54,7 @@ void explain_deadlock_cases(const Gr1Spec& spec, const Counterstrategy& cs, cons
             },
             [&] {
                 return deadlock_mus(
-                    spec, node.state, node.input, within,
+                    spec, node.state, node.input, cs.omits_lost_replies, within,
                     [&](const auto& cnf, const auto& core) { dump_query(options, cnf, name, core); }, budget);
             });
         count_query(e, mus.clauses);

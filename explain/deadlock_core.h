@@ -20,9 +20,10 @@ struct DeadlockMus {
 };
 
 // The safety conjuncts (among `within`, default all) that together forbid every reply at
-// (state, input); `on_core` (if any) sees the query and the MUS's groups.
+// (state, input), with `lost_replies_closed` also those that lose at once
+// (UnrollOptions::lost_replies_closed); `on_core` (if any) sees the query and the MUS's groups.
 DeadlockMus deadlock_mus(
-    const Gr1Spec& spec, const Valuation& state, const Valuation& input,
+    const Gr1Spec& spec, const Valuation& state, const Valuation& input, bool lost_replies_closed,
     const std::optional<std::vector<uint32_t>>& within = std::nullopt,
     const std::function<void(const encoder::Cnf&, const std::vector<encoder::GroupId>&)>& on_core = {},
     ResourceBudget* budget = nullptr);

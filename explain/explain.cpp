@@ -132,7 +132,11 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
     ResourceBudget own(limits_of(options.solve));
     ResourceBudget& budget = outer != nullptr ? *outer : own;
     Explanation e;
-    e.result = solve_for_explanation(spec, options.solve, &budget);
+    SolveOptions so = options.solve;
+    // The closure and deadlock queries read the replies into lost states as closed: the
+    // arena can leave them out (most of the states of specs with `G p` guarantees).
+    so.counterstrategy_without_lost_replies = options.unroll == UnrollMethod::Closure;
+    e.result = solve_for_explanation(spec, so, &budget);
     if (e.result.realizable) return e;
     const InitSemantics init = options.solve.init.value_or(spec.init);
     if (options.coarse) e.coarse = coarse_core(spec, *e.result.diagnosis);

@@ -173,9 +173,11 @@ void PlayEngine::check_end() {
 void PlayEngine::end_deadlock() {
     Ending e{EndKind::Deadlock, {}, {}};
     const CounterNode& n = cs_->nodes[node_];
-    e.colliding = in_phase([] { return std::string("the deadlock's query at the end of the game"); },
-                           [&] { return deadlock_mus(spec_, n.state, n.input, std::nullopt, {}, budget_); })
-                      .safety;
+    e.colliding =
+        in_phase(
+            [] { return std::string("the deadlock's query at the end of the game"); },
+            [&] { return deadlock_mus(spec_, n.state, n.input, cs_->omits_lost_replies, std::nullopt, {}, budget_); })
+            .safety;
     e.lines.push_back("The robot is trapped (deadlock): no move is legal.");
     e.lines.push_back("now:   " + situation_text(spec_, n.state));
     e.lines.push_back("the environment senses: " +

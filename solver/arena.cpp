@@ -75,22 +75,6 @@ std::vector<bool> references(const Gr1Spec& spec, std::initializer_list<Part> pa
     return read;
 }
 
-// Splits `a & b` into a and b, `a -> b & c` into a -> b and a -> c, and `!(a | b)` into
-// !a and !b, so that each piece prunes the move search as soon as its own slots are set
-// (and pieces over different slots become independent parts of a MoveProduct).
-void split_conjuncts(const Formula& f, std::vector<Formula>& out) {
-    const auto kids = f.children();
-    if (f.kind() == Kind::And) {
-        for (const auto& k : kids) split_conjuncts(k, out);
-    } else if (f.kind() == Kind::Implies && kids[1].kind() == Kind::And) {
-        for (const auto& k : kids[1].children()) split_conjuncts(Formula::implies(kids[0], k), out);
-    } else if (f.kind() == Kind::Not && kids[0].kind() == Kind::Or) {
-        for (const auto& k : kids[0].children()) split_conjuncts(Formula::negate(k), out);
-    } else {
-        out.push_back(f);
-    }
-}
-
 std::vector<Formula> pieces(const Gr1Spec& spec, Part p) {
     std::vector<Formula> out;
     for (const auto& c : spec.part(p)) split_conjuncts(c.formula, out);

@@ -8,8 +8,6 @@ namespace gr1x {
 
 namespace {
 
-bool current_only(const Formula& f) { return !f.has_next() && !f.support().empty(); }
-
 // Does rho_e's part over next values (`moves`) allow a move from every valuation of the other
 // slots it reads? Enumerates them all, unless there are more than `max_checks`.
 bool always_moves(const std::vector<Formula>& moves, const std::vector<uint32_t>& env_vars,
@@ -46,16 +44,25 @@ bool always_moves(const std::vector<Formula>& moves, const std::vector<uint32_t>
 
 }  // namespace
 
+bool reads_current_state_only(const Formula& f) { return !f.has_next() && !f.support().empty(); }
+
+Formula current_state_part(const Formula& f) {
+    std::vector<Formula> pieces;
+    split_conjuncts(f, pieces);
+    std::erase_if(pieces, [](const Formula& p) { return !reads_current_state_only(p); });
+    return Formula::conj(std::move(pieces));
+}
+
 LostStates lost_states(const std::vector<Formula>& env_trans, const std::vector<Formula>& sys_trans,
                        const std::vector<uint32_t>& env_vars, const std::vector<SlotDomain>& domains,
                        uint64_t max_checks) {
     LostStates out;
     std::vector<Formula> stuck;  // c: current-state system conjuncts
     for (const auto& f : sys_trans)
-        if (current_only(f)) stuck.push_back(f);
+        if (reads_current_state_only(f)) stuck.push_back(f);
     std::vector<Formula> env_now;
     std::vector<Formula> env_moves;
-    for (const auto& f : env_trans) (current_only(f) ? env_now : env_moves).push_back(f);
+    for (const auto& f : env_trans) (reads_current_state_only(f) ? env_now : env_moves).push_back(f);
     if (stuck.empty() || !always_moves(env_moves, env_vars, domains, max_checks)) return out;
     out.applies = true;
     const Formula e = Formula::conj(env_now);

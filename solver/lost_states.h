@@ -30,6 +30,13 @@ struct LostStates {
 // `env_trans`, `sys_trans`: the conjuncts of rho_e and rho_s; `env_vars`: the environment's
 // variables; `domains`: every slot's domain (2n slots). Does not apply when rho_s has no
 // current-state conjunct, or when more than `max_checks` valuations would need checking.
+// Does `f` read the current state only (no next value, and some variable)? The conjuncts
+// of rho_e and rho_s that make E and C above.
+bool reads_current_state_only(const Formula& f);
+// The conjunction of the pieces of `f` (split_conjuncts, as the arena splits rho_e and rho_s)
+// that read the current state only; TRUE when there is none.
+Formula current_state_part(const Formula& f);
+
 LostStates lost_states(const std::vector<Formula>& env_trans, const std::vector<Formula>& sys_trans,
                        const std::vector<uint32_t>& env_vars, const std::vector<SlotDomain>& domains,
                        uint64_t max_checks);

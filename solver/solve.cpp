@@ -62,7 +62,9 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const Resour
     ao.progress = options.progress;
     const bool verdict_only = !options.strategy && !options.counterstrategy && !options.exact_counts;
     ao.drop_unread_variables = options.drop_unread_variables && verdict_only;
-    ao.prune_lost_states = options.prune_lost_states && verdict_only;
+    const bool lost_replies_omissible =
+        options.counterstrategy_without_lost_replies && !options.strategy && !options.exact_counts;
+    ao.prune_lost_states = options.prune_lost_states && (verdict_only || lost_replies_omissible);
     if (options.stop_at_forced_deadlock && verdict_only) ao.stop_at_forced_deadlock = init;
     Arena arena = build_arena(spec, ao, budget);
     if (!arena.complete() && options.diagnose && !cooperatively_satisfiable(arena, init)) {
@@ -121,6 +123,7 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const Resour
         } else {
             result.counterstrategy = counterstrategy_on(arena);
         }
+        result.counterstrategy->omits_lost_replies = arena.pruned;
     }
     result.stats.extraction_seconds = seconds_since(t0);
     return result;

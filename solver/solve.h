@@ -37,6 +37,10 @@ struct SolveOptions {
     // Likewise, leave out the replies into states the system has lost for sure
     // (ArenaOptions::prune_lost_states).
     bool prune_lost_states = true;
+    // With counterstrategy (and no strategy or exact counts): prune the lost states all the
+    // same; the counterstrategy then omits the replies into them (Counterstrategy::
+    // omits_lost_replies). For readers that count those replies as answered (the explanation).
+    bool counterstrategy_without_lost_replies = false;
     // Likewise, stop building the arena once the environment can force a deadlock from the
     // initial condition on the states built so far (ArenaOptions::stop_at_forced_deadlock):
     // the verdict and its kind (a deadlock) are known; the counts then cover the part built.

@@ -43,6 +43,13 @@ struct Counterstrategy {
     // `all`: the losing initial states. `env-all-sys-exists`: every initial state with the
     // one initial input against which every allowed system start loses.
     std::vector<uint32_t> initial;
+    // Built on an arena without the system's replies into states it has lost for sure
+    // (SolveOptions::counterstrategy_without_lost_replies, solver/lost_states.h): a reply into
+    // a state where the environment's current-state safeties E hold and a current-state system
+    // safety fails is not among a node's successors, nor is such a start (but one per input).
+    // Every such reply loses at once (the system has no move there); a reader that checks
+    // that the nodes answer every reply counts these as answered.
+    bool omits_lost_replies = false;
 };
 
 // The bytes a machine holds (its nodes, their valuations and successor lists), for the

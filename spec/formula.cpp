@@ -189,6 +189,19 @@ bool operator==(const Formula& a, const Formula& b) {
     }
 }
 
+void split_conjuncts(const Formula& f, std::vector<Formula>& out) {
+    const auto kids = f.children();
+    if (f.kind() == Kind::And) {
+        for (const auto& k : kids) split_conjuncts(k, out);
+    } else if (f.kind() == Kind::Implies && kids[1].kind() == Kind::And) {
+        for (const auto& k : kids[1].children()) split_conjuncts(Formula::implies(kids[0], k), out);
+    } else if (f.kind() == Kind::Not && kids[0].kind() == Kind::Or) {
+        for (const auto& k : kids[0].children()) split_conjuncts(Formula::negate(k), out);
+    } else {
+        out.push_back(f);
+    }
+}
+
 Formula partially_evaluate(const Formula& f, const std::function<std::optional<int32_t>(VarRef)>& known) {
     auto kids = [&] {
         std::vector<Formula> cs;

@@ -114,6 +114,10 @@ std::string to_string(const Formula& f, const std::vector<Variable>& vars);
 // constants folded (a result that reads no reference is TRUE or FALSE).
 Formula partially_evaluate(const Formula& f, const std::function<std::optional<int32_t>(VarRef)>& known);
 
+// Appends the pieces of `f` to `out`: `a & b` as a and b, `a -> b & c` as a -> b and a -> c,
+// `!(a | b)` as !a and !b (recursively); their conjunction is `f`.
+void split_conjuncts(const Formula& f, std::vector<Formula>& out);
+
 // Evaluate under a total valuation: value(VarRef) -> int32_t.
 template <class V>
 bool evaluate(const Formula& f, V&& value);

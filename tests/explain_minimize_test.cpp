@@ -246,5 +246,47 @@ TEST(MinimalCores, ReportedCoresAreMinimalForTheReferenceSolverUnderBothSemantic
     EXPECT_GT(with_init, 0U);  // some core needs a system initial line under env-all-sys-exists
 }
 
+// Explanations from a counterstrategy without the replies into lost states (the default
+// when the spec has current-state guarantees: Counterstrategy::omits_lost_replies): the SAT
+// core is found and verified without falling back, and the minimal core passes both checks
+// of the reference solver, on random specs where the pruning applies, under both semantics.
+TEST(MinimalCores, CoresWithoutLostRepliesAreMinimalForTheReferenceSolver) {
+    size_t cases = 0;
+    size_t per_semantics[2] = {0, 0};
+    for (uint64_t seed = 300'000; cases < 60 && seed < 320'000; ++seed) {
+        test::RandomSpecOptions opt;
+        opt.init = seed % 2 == 0 ? InitSemantics::All : InitSemantics::EnvAllSysExists;
+        opt.transition_goals = seed % 3 == 0;
+        const Gr1Spec spec = test::random_spec(seed, opt);
+        const auto groups = guarantee_groups(spec, spec.init);
+        if (groups.empty()) continue;
+        ExplainOptions o;
+        o.minimize = true;
+        const Explanation e = explain(spec, o);
+        if (e.result.realizable || !e.result.counterstrategy || !e.result.counterstrategy->omits_lost_replies) continue;
+        ++cases;
+        ++per_semantics[spec.init == InitSemantics::All ? 0 : 1];
+        ASSERT_TRUE(e.explained) << "seed " << seed;
+        EXPECT_TRUE(e.verified) << "seed " << seed;
+        EXPECT_NE(e.method, "realizability") << "seed " << seed << ": fell back";
+        for (const auto& note : e.notes) EXPECT_EQ(note.find("internal inconsistency"), std::string::npos) << note;
+        ASSERT_TRUE(e.minimal.has_value());
+        std::vector<bool> keep(groups.size(), false);
+        for (size_t g = 0; g < groups.size(); ++g)
+            keep[g] = std::find(e.minimal->core.begin(), e.minimal->core.end(), groups[g]) != e.minimal->core.end();
+        EXPECT_FALSE(reference_realizable(spec, groups, keep)) << "seed " << seed;
+        for (size_t g = 0; g < keep.size(); ++g) {
+            if (!keep[g]) continue;
+            keep[g] = false;
+            EXPECT_TRUE(reference_realizable(spec, groups, keep))
+                << "seed " << seed << ": group " << g << " not needed";
+            keep[g] = true;
+        }
+    }
+    EXPECT_EQ(cases, 60U) << "too few random specs where the counterstrategy omits lost replies";
+    EXPECT_GT(per_semantics[0], 10U);
+    EXPECT_GT(per_semantics[1], 10U);
+}
+
 }  // namespace
 }  // namespace gr1x
