@@ -195,7 +195,7 @@ ClosureOutcome explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs
         ~Timer() { total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
     } timer{t0, e.stats.check_seconds};
     const std::vector<bool> keep = keep_vector(oracle.groups(), e.core);
-    if (!oracle.focus(keep, focus_states(e))) {
+    if (!oracle.focus(keep, focus_limits(e, core_size(e.core)))) {
         e.notes.push_back("the core's arena is too large to label: each check builds its own");
         return out;
     }

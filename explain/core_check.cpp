@@ -32,9 +32,12 @@ std::vector<uint32_t> user_initial_conditions(const Gr1Spec& spec) {
     return out;
 }
 
-uint64_t focus_states(const Explanation& e) {
+FocusLimits focus_limits(const Explanation& e, size_t groups) {
     constexpr uint64_t kFactor = 16;
-    return kFactor * std::max<uint64_t>(e.result.stats.states, 1U << 12);
+    constexpr uint64_t kLeastBytes = uint64_t{64} << 20;
+    const uint64_t checks = std::max<uint64_t>(groups, kFactor);
+    return {kFactor * std::max<uint64_t>(e.result.stats.states, 1U << 12),
+            std::max(kLeastBytes, checks * e.result.stats.arena_bytes)};
 }
 
 size_t core_size(const CoreSet& core) { return core.safety.size() + core.init.size() + core.goals.size(); }

@@ -15,9 +15,11 @@ CoreSet core_of(const std::vector<GuaranteeRef>& groups);
 // Every SysInit conjunct of origin User, by index: under env-all-sys-exists the starting
 // core of a method that does not look at the initial conditions (the unrollings).
 std::vector<uint32_t> user_initial_conditions(const Gr1Spec& spec);
-// The most states a labelled arena of the explanation's checks may hold (RealizabilityOracle::
-// focus): a multiple of the whole spec's arena; beyond, checks rebuild their arenas.
-uint64_t focus_states(const Explanation& e);
+// The most a labelled arena of the explanation's checks over `groups` guarantee groups may
+// hold (RealizabilityOracle::focus): a multiple of the whole spec's arena, in states, and in
+// bytes one that grows with the checks expected (one per group); beyond, checks rebuild
+// their arenas (each as small as the verdict-only solve makes it).
+FocusLimits focus_limits(const Explanation& e, size_t groups);
 // The number of conjuncts a core names.
 size_t core_size(const CoreSet& core);
 

@@ -154,13 +154,13 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
     if (closure.found) e.verified = true;  // by construction; the arena or the trimming confirms it
     std::optional<MinimalCore> trimmed;
     if (e.verified) {
-        if (!closure.found && !oracle.focus(keep_vector(oracle.groups(), e.core), focus_states(e)))
+        if (!closure.found && !oracle.focus(keep_vector(oracle.groups(), e.core), focus_limits(e, core_size(e.core))))
             e.notes.push_back("the core's arena is too large to label: each check builds its own");
         trimmed = trim(oracle, e, closure.found && !closure.checked);
     }
     if (!e.verified) {
         e.notes.push_back("falling back to minimization by realizability over every guarantee");
-        oracle.focus(all, focus_states(e));
+        oracle.focus(all, focus_limits(e, all.size()));
         fall_back_to_realizability(oracle, e);
     } else if (options.minimize && options.minimize_method == MinimizeMethod::Deletion) {
         e.minimal = trimmed;
@@ -169,7 +169,7 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
     if (options.minimize && !e.minimal)
         e.minimal = minimize_core(oracle, keep_vector(oracle.groups(), e.sat_core), options.minimize_method);
     if (options.all_cores > 0) {
-        oracle.focus(all, focus_states(e));
+        oracle.focus(all, focus_limits(e, all.size()));
         e.all_cores = enumerate_cores(oracle, options.all_cores);
     }
     e.stats.check_seconds += seconds_since(t0);

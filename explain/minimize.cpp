@@ -138,7 +138,7 @@ bool RealizabilityOracle::in_focus(const std::vector<bool>& keep) const {
     return labelled_ && flags_within(keep, universe_);
 }
 
-bool RealizabilityOracle::focus(const std::vector<bool>& asked, uint64_t max_states) {
+bool RealizabilityOracle::focus(const std::vector<bool>& asked, const FocusLimits& limits) {
     unfocus();
     const std::vector<bool> universe = with_idle(asked);
     universe_ = universe;
@@ -161,7 +161,8 @@ bool RealizabilityOracle::focus(const std::vector<bool>& asked, uint64_t max_sta
     try {
         ++arena_builds_;
         ArenaOptions arena;
-        arena.limits = {std::min(max_states, options_.max_states), options_.max_memory_bytes, options_.deadline};
+        arena.limits = {std::min(limits.states, options_.max_states), std::min(limits.bytes, options_.max_memory_bytes),
+                        options_.deadline};
         arena.progress = options_.progress;
         labelled_.emplace(base, std::move(d), arena, budget_);
         charge();

@@ -33,6 +33,12 @@ std::vector<GuaranteeRef> guarantee_groups(const Gr1Spec& spec, InitSemantics in
 Gr1Spec restrict_guarantees(const Gr1Spec& spec, const std::vector<GuaranteeRef>& groups,
                             const std::vector<bool>& keep);
 
+// The most a labelled arena of the checks may hold (RealizabilityOracle::focus).
+struct FocusLimits {
+    uint64_t states = 0;
+    uint64_t bytes = 0;
+};
+
 // Realizability of subsets of `groups`, memoized. After focus(), the subsets of the focus
 // are checked on one labelled arena (solver/labelled_arena.h): a fixpoint each, not a rebuild;
 // once two subsets of the expected set (named by expect_subsets_of, or the last unrealizable
@@ -52,8 +58,8 @@ public:
     void record(const std::vector<bool>& keep, bool realizable);
     // Builds the labelled arena for the subsets of `universe` (the groups outside it
     // dropped); later checks of such subsets use it. Returns false, and checks keep
-    // rebuilding, when that arena would exceed `max_states` or the memory limit.
-    bool focus(const std::vector<bool>& universe, uint64_t max_states);
+    // rebuilding, when that arena would exceed `limits` or the memory limit.
+    bool focus(const std::vector<bool>& universe, const FocusLimits& limits);
     // The next checks will mostly be of subsets of `set` (deletion inside a core): solve it
     // exactly once, so that their realizability can be proved by attraction.
     void expect_subsets_of(const std::vector<bool>& set);

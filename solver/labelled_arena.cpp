@@ -70,8 +70,8 @@ LabelledArena::LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, 
         if (g >= num_goals_) throw std::out_of_range("LabelledArena: unknown system goal");
     const auto trans = compile(spec, Part::SysTrans, droppable_.sys_trans);
     const auto init = compile(spec, Part::SysInit, droppable_.sys_init);
-    ResourceBudget budget =
-        outer != nullptr ? outer->with_max_states(options.limits.max_states) : ResourceBudget(options.limits);
+    ResourceBudget budget = outer != nullptr ? outer->within(options.limits.max_states, options.limits.max_memory_bytes)
+                                             : ResourceBudget(options.limits);
     base_ = build_arena(without(spec, droppable_), options, budget);
     by_valuation_.resize(base_.num_states());
     for (uint32_t s = 0; s < base_.num_states(); ++s) by_valuation_[s] = s;
@@ -223,10 +223,11 @@ std::vector<uint32_t> LabelledArena::extra_edges(const std::vector<bool>& keep) 
     std::vector<uint32_t> out;
     for (uint32_t k = 0; k < keep.size(); ++k) {
         if (keep[k]) continue;
+        const auto mid = static_cast<std::ptrdiff_t>(out.size());
         for (uint32_t v = violator_begin_[k]; v < violator_begin_[k + 1]; ++v)
             if (allowed(keep, violators_[v])) out.push_back(violators_[v]);
+        std::inplace_merge(out.begin(), out.begin() + mid, out.end());  // each safety's list is ascending
     }
-    std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
 }

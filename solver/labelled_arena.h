@@ -46,7 +46,8 @@ bool keeps_within(const KeptConjuncts& k, const KeptConjuncts& u);
 class LabelledArena {
 public:
     // Throws ResourceLimit when a limit of options.limits (or, with `budget`, of the budget
-    // with those states at most, which counts what its caller holds) is reached,
+    // with those states at most and at most options.limits.max_memory_bytes beyond what it
+    // holds: ResourceBudget::within) is reached,
     // std::out_of_range on an unknown index.
     LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, const ArenaOptions& options,
                   const ResourceBudget* budget = nullptr);

@@ -3,6 +3,7 @@
 // ResourceLimit (exit 3) that says where and how far the work got.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -60,10 +61,13 @@ public:
     void check_states(uint64_t states, HowFar&& how_far) const {
         if (states > limits_.max_states) states_exceeded(how_far());
     }
-    // The same budget with at most `states` states per arena (a nested phase's own cap).
-    [[nodiscard]] ResourceBudget with_max_states(uint64_t states) const {
+    // The same budget with at most `states` states per arena and at most `bytes` held or
+    // allocated beyond what it holds now (a nested phase's own caps).
+    [[nodiscard]] ResourceBudget within(uint64_t states, uint64_t bytes) const {
         ResourceBudget b = *this;
-        b.limits_.max_states = states < b.limits_.max_states ? states : b.limits_.max_states;
+        b.limits_.max_states = std::min(states, b.limits_.max_states);
+        if (bytes < b.limits_.max_memory_bytes - std::min(held_, b.limits_.max_memory_bytes))
+            b.limits_.max_memory_bytes = held_ + bytes;
         return b;
     }
 
