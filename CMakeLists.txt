@@ -17,6 +17,7 @@ option(GR1X_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GR1X_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GR1X_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; with ASan and UBSan)" OFF)
 option(GR1X_ASSERTIONS "Check the internal invariants (GR1X_ASSERT, spec/invariant.h); on with GR1X_SANITIZE or GR1X_FUZZ" OFF)
+option(GR1X_STATIC "Link the gr1x executable statically (a faster process start); off with GR1X_SANITIZE or GR1X_FUZZ" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
@@ -24,6 +25,16 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_path(MINISAT_INCLUDE_DIR minisat/core/Solver.h REQUIRED)
 find_library(MINISAT_LIBRARY minisat REQUIRED)
+if(GR1X_STATIC AND (GR1X_SANITIZE OR GR1X_FUZZ))
+  set(GR1X_STATIC OFF)  # the sanitizers' runtimes are shared libraries
+endif()
+if(GR1X_STATIC)
+  find_library(MINISAT_STATIC_LIBRARY libminisat.a)
+  if(NOT MINISAT_STATIC_LIBRARY)
+    message(STATUS "gr1x: no libminisat.a, so the gr1x executable is linked dynamically")
+    set(GR1X_STATIC OFF)
+  endif()
+endif()
 
 add_library(gr1x_warnings INTERFACE)
 target_compile_options(gr1x_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -70,16 +81,25 @@ endfunction()
 
 gr1x_module(spec DEPS Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers)
 gr1x_module(solver DEPS gr1x_spec)
-gr1x_module(graph DEPS gr1x_solver Boost::graph)
+# A target whose GR1X_STATIC_LINK property is on (the gr1x executable with GR1X_STATIC) gets
+# static MiniSat and only Boost's headers (nothing of the compiled Boost.Graph is used).
+set(gr1x_static_link "$<BOOL:$<TARGET_PROPERTY:GR1X_STATIC_LINK>>")
+gr1x_module(graph DEPS gr1x_solver "$<IF:${gr1x_static_link},Boost::headers,Boost::graph>")
 gr1x_module(encoder DEPS gr1x_graph)
 target_include_directories(gr1x_encoder SYSTEM INTERFACE "${MINISAT_INCLUDE_DIR}")
-target_link_libraries(gr1x_encoder INTERFACE "${MINISAT_LIBRARY}")
+target_link_libraries(gr1x_encoder INTERFACE "$<IF:${gr1x_static_link},${MINISAT_STATIC_LIBRARY},${MINISAT_LIBRARY}>")
 gr1x_module(explain DEPS gr1x_encoder)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/cli/*.cpp")
 add_executable(gr1x ${cli_sources})
 target_link_libraries(gr1x PRIVATE gr1x_explain CLI11::CLI11 nlohmann_json::nlohmann_json gr1x_warnings)
 target_compile_definitions(gr1x PRIVATE GR1X_VERSION="${PROJECT_VERSION}")
+if(GR1X_STATIC)
+  # No dynamic loader, shared libraries or relocations at each start: a third of the time of
+  # `gr1x check` on a robot-scale spec (docs/PERFORMANCE.md, "Process start").
+  set_target_properties(gr1x PROPERTIES GR1X_STATIC_LINK ON)
+  target_link_options(gr1x PRIVATE -static)
+endif()
 
 if(GR1X_BUILD_TESTS)
   enable_testing()

@@ -57,8 +57,8 @@ std::vector<std::string_view> split_lines(std::string_view text) {
     std::vector<std::string_view> lines;
     size_t start = 0;
     while (start < text.size()) {
-        size_t end = text.find_first_of("\r\n", start);
-        if (end == std::string_view::npos) end = text.size();
+        size_t end = start;  // a loop, not find_first_of("\r\n"), which searches the set for each byte
+        while (end < text.size() && text[end] != '\n' && text[end] != '\r') ++end;
         lines.push_back(text.substr(start, end - start));
         start = end + (text.substr(end).starts_with("\r\n") ? 2 : 1);
     }

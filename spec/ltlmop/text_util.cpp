@@ -6,11 +6,19 @@
 
 namespace gr1x::ltlmop {
 
+namespace {
+
+// std::isspace in the "C" locale (gr1x never sets another), without its call per character.
+bool is_space(char c) { return c == ' ' || (c >= '\t' && c <= '\r'); }
+
+}  // namespace
+
 std::string_view trim(std::string_view s) {
-    const auto space = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
-    while (!s.empty() && space(s.front())) s.remove_prefix(1);
-    while (!s.empty() && space(s.back())) s.remove_suffix(1);
-    return s;
+    size_t begin = 0;
+    size_t end = s.size();
+    while (begin < end && is_space(s[begin])) ++begin;
+    while (end > begin && is_space(s[end - 1])) --end;
+    return s.substr(begin, end - begin);
 }
 
 std::string lower(std::string_view s) {
