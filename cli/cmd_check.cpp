@@ -49,6 +49,7 @@ nlohmann::json result_json(const Gr1Spec& spec, const SolveResult& r, const RunS
         j["stats"]["parse_seconds"] = run->parse_seconds;
         j["stats"]["attractor_passes"] = run->solve.attractor_passes;
         j["stats"]["peak_rss_kb"] = run->peak_rss_kb;
+        j["stats"]["accounted_peak_bytes"] = run->accounted_peak_bytes;
     }
     return j;
 }
@@ -72,11 +73,13 @@ int run_check(const CommonOptions& o, bool exact, bool stop_at_deadlock) {
     so.diagnose = true;
     so.exact_counts = exact;
     so.stop_at_forced_deadlock = stop_at_deadlock;
-    const SolveResult r = solve(spec, so);
+    ResourceBudget budget(limits_of(so));
+    const SolveResult r = solve(spec, so, budget);
     clear_progress(so);
     run.solve = r.stats;
     run.extraction_phase = "diagnosis";
     run.peak_rss_kb = peak_rss_kb();
+    run.accounted_peak_bytes = budget.peak();
     if (o.stats) print_stats(std::cerr, run);
     if (o.json)
         std::cout << json_text(result_json(spec, r, o.stats ? &run : nullptr)) << "\n";

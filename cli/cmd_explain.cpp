@@ -32,8 +32,8 @@ struct ExplainCli {
 // The --stats table of explain: the solve, the explanation (whatever was not the solve's
 // phases up to `explained`), and the repair suggestions.
 RunStats explain_stats(const Explanation& e, double parse_seconds, double explained_seconds,
-                       const std::optional<RepairSearch>& fixes) {
-    RunStats st = run_stats(parse_seconds, e.result.stats, "counterstrategy + diagnosis");
+                       const std::optional<RepairSearch>& fixes, const ResourceBudget& budget) {
+    RunStats st = run_stats(parse_seconds, e.result.stats, "counterstrategy + diagnosis", budget);
     const SolveStats& v = e.result.stats;
     st.explanation_seconds =
         explained_seconds - parse_seconds - v.arena_seconds - v.fixpoint_seconds - v.extraction_seconds;
@@ -109,7 +109,6 @@ Command add_explain(CLI::App& app) {
                 ro.max_candidates = 4 * o->fixes;  // each check costs about one `gr1x check` of the file
                 const std::optional<RepairSearch> fixes = how_to_fix(o->common.file, spec, e, ro, &budget);
                 clear_progress(eo.solve);
-                if (o->common.stats) print_stats(std::cerr, explain_stats(e, parse_seconds, explained_seconds, fixes));
                 if (!o->html.empty()) write_file(o->html, html_report(spec, e, {}, fixes ? &*fixes : nullptr));
                 if (o->common.json) {
                     nlohmann::json j = json_report(spec, e, fixes ? &*fixes : nullptr);
@@ -118,6 +117,8 @@ Command add_explain(CLI::App& app) {
                 } else {
                     std::cout << text_report(spec, e, isatty(STDOUT_FILENO) != 0, fixes ? &*fixes : nullptr);
                 }
+                if (o->common.stats)
+                    print_stats(std::cerr, explain_stats(e, parse_seconds, explained_seconds, fixes, budget));
                 return e.result.realizable ? kRealizable : kUnrealizable;
             }};
 }

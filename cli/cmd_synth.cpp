@@ -1,4 +1,5 @@
 // gr1x synth / gr1x counterstrategy: the controller, or the environment's winning plan.
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -50,14 +51,26 @@ int run(const SynthOptions& o, bool counter) {
     SolveOptions so = solve_options(o.common);
     so.strategy = !counter;
     so.counterstrategy = counter;
-    const SolveResult r = solve(spec, so);
+    ResourceBudget budget(limits_of(so));
+    const SolveResult r = solve(spec, so, budget);
     clear_progress(so);
-    if (o.common.stats)
-        print_stats(std::cerr, run_stats(parse_seconds, r.stats, counter ? "counterstrategy" : "strategy"));
     const std::string fmt = format_of(o);
     const std::string out = output_of(o);
+    // The machine, held while it is written, and what writing it takes (checked before).
+    MemoryCharge machine(&budget);
+    MemoryCharge writing(&budget);
+    const auto before_writing = [&](uint64_t nodes, const char* what) {
+        return [nodes, what] {
+            return "before writing the " + std::string(what) + " (" + std::to_string(nodes) + " nodes)";
+        };
+    };
     if (!counter && r.strategy) {
         const Strategy& s = *r.strategy;
+        const auto where = before_writing(s.nodes.size(), "controller");
+        machine.set(bytes_of(s), where);
+        writing.set(std::max(out.empty() ? 0 : export_bytes(spec, s, fmt),
+                             o.html.empty() ? 0 : html_controller_report_bytes(spec, s)),
+                    where);
         if (!out.empty())
             write_file(out, fmt == "aut"   ? strategy_to_aut(spec, s)
                             : fmt == "dot" ? strategy_to_dot(spec, s)
@@ -65,6 +78,9 @@ int run(const SynthOptions& o, bool counter) {
         if (!o.html.empty()) write_file(o.html, html_controller_report(spec, s));
     } else if (counter && r.counterstrategy) {
         const Counterstrategy& c = *r.counterstrategy;
+        const auto where = before_writing(c.nodes.size(), "counterstrategy");
+        machine.set(bytes_of(c), where);
+        writing.set(export_bytes(spec, c, fmt), where);
         write_file(out, fmt == "aut"   ? counterstrategy_to_aut(spec, c)
                         : fmt == "dot" ? counterstrategy_to_dot(spec, c)
                                        : json_text(counterstrategy_to_json(spec, c), 1) + "\n");
@@ -82,6 +98,8 @@ int run(const SynthOptions& o, bool counter) {
                                                  : 0;
         if (nodes > 0) std::cerr << "gr1x: wrote " << nodes << " nodes to " << out << "\n";
     }
+    if (o.common.stats)
+        print_stats(std::cerr, run_stats(parse_seconds, r.stats, counter ? "counterstrategy" : "strategy", budget));
     return r.realizable ? kRealizable : kUnrealizable;
 }
 

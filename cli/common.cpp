@@ -101,8 +101,8 @@ void add_limit_options(CLI::App& cmd, CommonOptions& o) {
         ->check(CLI::Validator(check_whole_number, "COUNT"))
         ->capture_default_str();
     cmd.add_option("--max-memory", o.max_memory,
-                   "stop with exit code 3 beyond this much memory for the arena, the fixpoints and the strategy "
-                   "(K, M, G, T)")
+                   "stop with exit code 3 beyond this much memory for the arena, the fixpoints, the strategy and "
+                   "its output, the explanation (K, M, G, T)")
         ->check(CLI::Validator(check_bytes, "SIZE"))
         ->capture_default_str();
     cmd.add_option("--timeout", o.timeout, "stop with exit code 3 after this many seconds (default: none)")
@@ -215,12 +215,14 @@ void stats_line(std::ostream& out, const std::string& phase, double seconds, con
 
 }  // namespace
 
-RunStats run_stats(double parse_seconds, const SolveStats& solve, std::string extraction_phase) {
+RunStats run_stats(double parse_seconds, const SolveStats& solve, std::string extraction_phase,
+                   const ResourceBudget& budget) {
     RunStats r;
     r.parse_seconds = parse_seconds;
     r.solve = solve;
     r.extraction_phase = std::move(extraction_phase);
     r.peak_rss_kb = peak_rss_kb();
+    r.accounted_peak_bytes = budget.peak();
     return r;
 }
 
@@ -250,7 +252,8 @@ void print_stats(std::ostream& out, const RunStats& s) {
                s.parse_seconds + v.arena_seconds + v.fixpoint_seconds + v.extraction_seconds + explanation + repairs,
                "");
     out << "  peak memory " << std::fixed << std::setprecision(1) << static_cast<double>(s.peak_rss_kb) / 1024.0
-        << " MiB (" << with_commas(s.peak_rss_kb) << " KiB, getrusage ru_maxrss)";
+        << " MiB (" << with_commas(s.peak_rss_kb) << " KiB, getrusage ru_maxrss); --max-memory account at its peak "
+        << byte_size(s.accounted_peak_bytes);
     if (v.edges > 0)
         out << "; arena " << std::setprecision(1) << static_cast<double>(v.arena_bytes) / static_cast<double>(v.edges)
             << " bytes per edge";

@@ -69,14 +69,16 @@ struct RunStats {
     // The phase timed by solve.extraction_seconds: "strategy", "counterstrategy",
     // "diagnosis" or a combination such as "counterstrategy + diagnosis"; "" when none ran.
     std::string extraction_phase;
-    uint64_t peak_rss_kb = 0;         // getrusage(RUSAGE_SELF) ru_maxrss
-    double explanation_seconds = -1;  // explain: cores, their verification, minimization (< 0: none)
-    std::string explanation_detail;   // explain: what the explanation's time went to
-    double repair_seconds = -1;       // explain: the "How to fix it" suggestions and their checks (< 0: none)
+    uint64_t peak_rss_kb = 0;           // getrusage(RUSAGE_SELF) ru_maxrss
+    uint64_t accounted_peak_bytes = 0;  // the --max-memory account at its peak (ResourceBudget::peak)
+    double explanation_seconds = -1;    // explain: cores, their verification, minimization (< 0: none)
+    std::string explanation_detail;     // explain: what the explanation's time went to
+    double repair_seconds = -1;         // explain: the "How to fix it" suggestions and their checks (< 0: none)
     std::string repair_detail;
 };
-// RunStats of a solve that took `parse_seconds` to load; peak memory read now.
-RunStats run_stats(double parse_seconds, const SolveStats& solve, std::string extraction_phase);
+// RunStats of a solve that took `parse_seconds` to load; peak memory and the peak of `budget` read now.
+RunStats run_stats(double parse_seconds, const SolveStats& solve, std::string extraction_phase,
+                   const ResourceBudget& budget);
 // Adds --stats to `cmd`.
 void add_stats_option(CLI::App& cmd, CommonOptions& o);
 // The peak resident set size of this process so far, in KiB.

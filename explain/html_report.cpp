@@ -405,6 +405,12 @@ std::string html_report(const Gr1Spec& spec, const Explanation& e, const HtmlOpt
                 body);
 }
 
+uint64_t html_controller_report_bytes(const Gr1Spec& spec, const Strategy& s) {
+    uint64_t names = 0;  // a tooltip: the node, its goal and its valuation
+    for (const Variable& v : spec.variables) names += v.name.size() + 8;
+    return bytes_of(s) + s.nodes.size() * (sizeof(html::GraphNode) + 64 + names);
+}
+
 std::string html_controller_report(const Gr1Spec& spec, const Strategy& s, const HtmlOptions& options) {
     const html::GroupedGraph g = controller_view(spec, s);
     const html::MapDrawing m = map_of(spec, g, Trap{}, options);

@@ -53,5 +53,8 @@ struct Trap {
 // The report of `gr1x synth --html`: the map, the specification and the controller.
 [[nodiscard]] std::string html_controller_report(const Gr1Spec& spec, const Strategy& s,
                                                  const HtmlOptions& options = {});
+// The heap bytes html_controller_report takes at its peak beside `s`: its view of every node
+// (a copy of the node and its tooltip). An estimate, for the memory account.
+[[nodiscard]] uint64_t html_controller_report_bytes(const Gr1Spec& spec, const Strategy& s);
 
 }  // namespace gr1x

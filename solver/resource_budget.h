@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,9 +35,15 @@ public:
     [[nodiscard]] const ResourceLimits& limits() const { return limits_; }
     // Bytes held by structures that outlive the current phase (the arena while the
     // fixpoints run, the ranks while the strategy is built); counted in every check.
-    void hold(uint64_t bytes) { held_ += bytes; }
+    void hold(uint64_t bytes) {
+        held_ += bytes;
+        note(held_);
+    }
     void release(uint64_t bytes) { held_ -= bytes < held_ ? bytes : held_; }
     [[nodiscard]] uint64_t held() const { return held_; }
+    // The most bytes (held, and a phase's working ones) that this budget and the copies taken
+    // from it counted at a hold or a check: the account's peak, which --stats reports.
+    [[nodiscard]] uint64_t peak() const { return *peak_; }
     // The bytes that may still be allocated beside the held ones and `working`.
     [[nodiscard]] uint64_t room(uint64_t working) const {
         const uint64_t used = held_ + working;
@@ -48,6 +55,7 @@ public:
     // "in <phase>, after <progress>".
     template <class HowFar>
     void check(uint64_t working, HowFar&& how_far) const {
+        note(held_ + working);
         if (held_ + working > limits_.max_memory_bytes) memory_exceeded(held_ + working, how_far());
         if (limits_.deadline && std::chrono::steady_clock::now() > limits_.deadline->at) timed_out(how_far());
     }
@@ -68,12 +76,16 @@ public:
     }
 
 private:
+    void note(uint64_t bytes) const {
+        if (bytes > *peak_) *peak_ = bytes;
+    }
     [[noreturn]] void memory_exceeded(uint64_t bytes, const std::string& where) const;
     [[noreturn]] void timed_out(const std::string& where) const;
     [[noreturn]] void states_exceeded(const std::string& where) const;
 
     ResourceLimits limits_;
     uint64_t held_ = 0;
+    std::shared_ptr<uint64_t> peak_ = std::make_shared<uint64_t>(0);  // shared with the copies
 };
 
 // The bytes one structure of the current phase holds, counted in a budget while the charge

@@ -44,7 +44,7 @@ std::string forty_by_forty() {
 struct Outcome {
     test::CommandResult result;
     double seconds = 0;
-    uint64_t peak_kb = 0;  // the largest child so far (getrusage of the children)
+    uint64_t peak_kb = 0;  // the run's peak resident set (wait4)
 };
 
 Outcome gr1x(const std::string& args) {
@@ -52,13 +52,10 @@ Outcome gr1x(const std::string& args) {
     Outcome r;
     r.result = test::run_command(test::gr1x_binary() + " " + args);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    rusage u{};
-    getrusage(RUSAGE_CHILDREN, &u);
-    r.peak_kb = static_cast<uint64_t>(u.ru_maxrss);
+    r.peak_kb = r.result.peak_rss_kb;
     return r;
 }
 
-// First in this program, so that the children's peak memory is this run's.
 TEST(Limits, AMemoryLimitHoldsInsideOneStatesMoves) {
     const std::string spec = write_temp("forty.structuredslugs", forty_by_forty());
     const Outcome r = gr1x("check -q --exact-counts --max-memory 200M " + spec);
@@ -141,6 +138,42 @@ TEST(Limits, ATinyMemoryLimitStopsTheControllerAsItGrows) {
     EXPECT_EQ(r.result.exit_code, 3) << r.result.output;
     EXPECT_NE(r.result.output.find("beyond --max-memory 4 MiB"), std::string::npos) << r.result.output;
     EXPECT_NE(r.result.output.find("while building the controller, after"), std::string::npos) << r.result.output;
+}
+
+// --max-memory M holds for every large structure of each command (issue 13), its output
+// included: a run either stops with exit 3 saying where, or finishes within 10 % of M and
+// what any run takes (the program, its libraries, the parse: 30 MiB). The counter's
+// controller (95,000 nodes, about 20 MiB) is small beside what writing it takes (the JSON
+// document tree, the text); the 16 x 16 grid livelock's explanation needs about 40 MiB.
+TEST(Limits, AMemoryLimitHoldsForEachCommandUpToItsOutput) {
+    std::string text = "[INPUT]\ne\n[OUTPUT]\nc:0...4999\n[SYS_TRANS]\nc' = c + 1 | c' = 0\n[SYS_LIVENESS]\n";
+    for (int k = 0; k < 20; ++k) text += "c = " + std::to_string(250 * k) + "\n";
+    const std::string counter = write_temp("counter5000.structuredslugs", text);
+    const std::string dir = std::filesystem::temp_directory_path() / "gr1x_limits_grid";
+    ASSERT_EQ(test::run_command("python3 " + test::source_path("benchmarks/families/robot_grid.py") +
+                                " --size 16 --variant livelock --format structuredslugs -o " + dir)
+                  .exit_code,
+              0);
+    const std::string grid = dir + "/robot_grid_n16_k2_a1_g2_livelock.structuredslugs";
+    const std::string out = write_temp("counter5000.out", "");
+    const uint64_t cap_mib = 24;
+    for (const std::string& command :
+         {"check " + counter, "synth " + counter + " -o " + out + ".json", "synth " + counter + " -o " + out + ".aut",
+          "synth " + counter + " -o " + out + ".dot", "synth " + counter + " --html " + out + ".html",
+          "counterstrategy " + grid + " -o " + out + ".json", "explain " + grid + " --minimize --fixes 0",
+          "explain " + grid + " --html " + out + ".html --fixes 0"}) {
+        const Outcome r = gr1x(command + " -q --max-memory " + std::to_string(cap_mib) + "M");
+        SCOPED_TRACE(command + ": peak " + std::to_string(r.peak_kb) + " KiB: " + r.result.output);
+        if (r.result.exit_code == 3) {
+            EXPECT_NE(r.result.output.find("beyond --max-memory " + std::to_string(cap_mib) + " MiB"),
+                      std::string::npos);
+        } else {
+            EXPECT_TRUE(r.result.exit_code == 10 || r.result.exit_code == 20);
+            if (!kSanitized) {
+                EXPECT_LT(r.peak_kb, cap_mib * 1024 * 11 / 10 + 30 * 1024);
+            }
+        }
+    }
 }
 
 // x:2147483647...2147483647 overflowed the move search (UBSan; then unbounded memory).

@@ -95,10 +95,13 @@ TEST(CheckStats, JsonCarriesThePhasesOnlyWithStats) {
     const auto& st = j["stats"];
     EXPECT_GE(st["parse_seconds"].get<double>(), 0.0);
     EXPECT_GT(st["peak_rss_kb"].get<uint64_t>(), 0U);
+    // The --max-memory account holds the arena at least.
+    EXPECT_GE(st["accounted_peak_bytes"].get<uint64_t>(), st["arena_bytes"].get<uint64_t>());
     EXPECT_GE(st["attractor_passes"].get<uint64_t>(), st["fixpoint_iterations"].get<uint64_t>());
     EXPECT_EQ(st["states"], plain["stats"]["states"]);
     EXPECT_EQ(st["edges"], plain["stats"]["edges"]);
     EXPECT_FALSE(plain["stats"].contains("peak_rss_kb"));
+    EXPECT_FALSE(plain["stats"].contains("accounted_peak_bytes"));
     EXPECT_FALSE(plain["stats"].contains("parse_seconds"));
     // The table agrees with the JSON.
     EXPECT_EQ(number_before(with.err, "states"), st["states"].get<uint64_t>()) << with.err;

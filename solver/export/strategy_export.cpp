@@ -192,6 +192,34 @@ std::string valuation_text(const Gr1Spec& spec, const Valuation& v, std::optiona
     return s;
 }
 
+uint64_t export_bytes(const Gr1Spec& spec, uint64_t nodes, uint64_t valuations, uint64_t successors,
+                      const std::string& format) {
+    uint64_t names = 0;  // one valuation's text: each name with its value and separator
+    if (format == "aut") {
+        for (const AutBit& b : aut_bits(spec, false)) names += b.name.size() + 4;
+    } else {
+        for (const Variable& v : spec.variables) names += v.name.size() + (format == "json" ? 16 : 8);
+    }
+    const uint64_t text = nodes * 48 + valuations * names + successors * (format == "dot" ? 24 : 12);
+    // The stream's buffer doubles as it grows, then str() copies it: three times the text.
+    const uint64_t tree =
+        format != "json" ? 0
+                         : nodes * 1100 + valuations * (64 + 180 * uint64_t{spec.variables.size()}) + successors * 24;
+    return 3 * text + tree;
+}
+
+uint64_t export_bytes(const Gr1Spec& spec, const Strategy& s, const std::string& format) {
+    uint64_t successors = 0;
+    for (const StrategyNode& n : s.nodes) successors += n.successors.size();
+    return export_bytes(spec, s.nodes.size(), s.nodes.size(), successors, format);
+}
+
+uint64_t export_bytes(const Gr1Spec& spec, const Counterstrategy& c, const std::string& format) {
+    uint64_t successors = 0;
+    for (const CounterNode& n : c.nodes) successors += n.successors.size() + 1;
+    return export_bytes(spec, c.nodes.size(), 2 * c.nodes.size(), successors, format);
+}
+
 std::string strategy_to_aut(const Gr1Spec& spec, const Strategy& s) {
     std::ostringstream out;
     out << "\n\n";

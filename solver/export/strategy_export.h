@@ -30,6 +30,15 @@ Counterstrategy counterstrategy_from_json(const Gr1Spec& spec, const nlohmann::j
 std::string strategy_to_dot(const Gr1Spec& spec, const Strategy& s);
 std::string counterstrategy_to_dot(const Gr1Spec& spec, const Counterstrategy& c);
 
+// The heap bytes that writing a machine of `nodes` nodes, `valuations` valuations and
+// `successors` successors in all as `format` ("json", "aut" or "dot") takes at its peak beside
+// the machine: the text (grown in a stream, then copied) and, for JSON, the document tree. An
+// estimate (about 1.2 to 1.5 times what heaptrack shows), for the memory account of the output.
+[[nodiscard]] uint64_t export_bytes(const Gr1Spec& spec, uint64_t nodes, uint64_t valuations, uint64_t successors,
+                                    const std::string& format);
+[[nodiscard]] uint64_t export_bytes(const Gr1Spec& spec, const Strategy& s, const std::string& format);
+[[nodiscard]] uint64_t export_bytes(const Gr1Spec& spec, const Counterstrategy& c, const std::string& format);
+
 // {name: value} for a valuation: booleans, integers, enum labels (only the given player's
 // variables when `only`).
 nlohmann::json valuation_json(const Gr1Spec& spec, const Valuation& v, std::optional<Player> only = std::nullopt);
