@@ -10,6 +10,8 @@
 
 #include "solver/solve.h"
 #include "spec/load.h"
+#include "spec/slugs/slugsin_reader.h"
+#include "spec/slugs/writer.h"
 #include "tests/support/paths.h"
 #include "tests/support/slugs_reference.h"
 
@@ -48,6 +50,37 @@ TEST_P(SlugsBenchmark, VerdictEqualsSlugs) {
     } catch (const ResourceLimit& e) {
         GTEST_SKIP() << "SKIPPED: " << ref.file << " is beyond explicit-state reach here: " << e.what();
     }
+}
+
+// An invariant: the slugsin form that gr1x writes (integers as bits, sums and comparisons as
+// circuits) is the same game once read back, integers recovered: the same verdict, states and
+// edges as the structuredslugs file.
+TEST_P(SlugsBenchmark, SlugsinFormIsTheSameGame) {
+    GR1X_REQUIRE_SHARED();
+    const auto refs = references();
+    ASSERT_LT(GetParam(), refs.size());
+    const Reference& ref = refs[GetParam()];
+    const Gr1Spec spec = load_spec(test::shared_path("benchmarks/slugs/" + ref.file));
+    const Gr1Spec back = slugs::parse_slugsin(slugs::write_slugsin(spec), ref.file + ".slugsin");
+    SolveOptions o;
+    o.max_states = kMaxStates;
+    o.max_memory_bytes = kMaxBytes;
+    // The whole reachable arena: both shortcuts depend on how a conjunct is written (the writer
+    // folds factory_assembly's `movingcounter' = 0`, one value, to TRUE, which leaves a
+    // current-state guarantee that lets the lost replies be left out of the slugsin form only).
+    o.drop_unread_variables = false;
+    o.prune_lost_states = false;
+    SolveResult direct;
+    try {
+        direct = solve(spec, o);
+    } catch (const ResourceLimit& e) {
+        GTEST_SKIP() << "SKIPPED: " << ref.file << " is beyond explicit-state reach here: " << e.what();
+    }
+    const SolveResult read_back = solve(back, o);
+    EXPECT_EQ(read_back.realizable, direct.realizable) << ref.file;
+    EXPECT_EQ(read_back.stats.states, direct.stats.states) << ref.file;
+    EXPECT_EQ(read_back.stats.env_moves, direct.stats.env_moves) << ref.file;
+    EXPECT_EQ(read_back.stats.edges, direct.stats.edges) << ref.file;
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedFiles, SlugsBenchmark, ::testing::Range<size_t>(0, 20));

@@ -2,7 +2,16 @@
 // range-limit lines, and errors worded as slugs words them.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <random>
+
+#include "solver/solve.h"
+#include "spec/slugs/integer_bits.h"
+#include "spec/slugs/integer_recovery.h"
 #include "spec/slugs/slugsin_reader.h"
+#include "spec/slugs/structured_reader.h"
+#include "spec/slugs/writer.h"
+#include "tests/support/paths.h"
 
 namespace gr1x::slugs {
 namespace {
@@ -240,6 +249,128 @@ TEST(SlugsSlugsin, LongAndDeepLinesDoNotCrash) {
     std::string doubling = "[INPUT]\na\n[SYS_TRANS]\n$ 60 a";
     for (int i = 0; i < 59; ++i) doubling += " | ? " + std::to_string(i) + " ? " + std::to_string(i);
     EXPECT_NE(error_of(doubling + "\n").message().find("too large"), std::string::npos);
+}
+
+// -- Integers recovered from bit circuits (integer_recovery.h) ----------------------------------
+
+// "" when f and g agree on every valuation of the variables they read (within their domains),
+// else a counterexample.
+std::string disagreement(const Formula& f, const Formula& g, const std::vector<Variable>& vars) {
+    std::vector<VarRef> refs = f.support();
+    for (const VarRef r : g.support()) refs.push_back(r);
+    std::sort(refs.begin(), refs.end());
+    refs.erase(std::unique(refs.begin(), refs.end()), refs.end());
+    std::vector<int32_t> v(vars.size() * 2, 0);
+    const auto value = [&](VarRef r) { return v[r.var * 2 + (r.next ? 1 : 0)]; };
+    for (const VarRef r : refs) v[r.var * 2 + (r.next ? 1 : 0)] = vars[r.var].lo;
+    while (true) {
+        if (evaluate(f, value) != evaluate(g, value)) {
+            std::string out;
+            for (const VarRef r : refs)
+                out += vars[r.var].name + (r.next ? "'" : "") + "=" + std::to_string(value(r)) + " ";
+            return out;
+        }
+        size_t i = 0;
+        for (; i < refs.size() && value(refs[i]) == vars[refs[i].var].hi; ++i)
+            v[refs[i].var * 2 + (refs[i].next ? 1 : 0)] = vars[refs[i].var].lo;
+        if (i == refs.size()) return "";
+        ++v[refs[i].var * 2 + (refs[i].next ? 1 : 0)];
+    }
+}
+
+std::vector<Variable> recovery_variables() {
+    return {Variable::integer("a", Player::Env, 0, 5), Variable::integer("b", Player::Env, -2, 4),
+            Variable::integer("c", Player::Sys, 1, 3), Variable::boolean("d", Player::Sys)};
+}
+
+// Random formulas built the way slugsin reads them: bits of integers (value intervals),
+// comparisons and a Boolean, under every connective.
+Formula random_formula(std::mt19937& rng, const std::vector<Variable>& vars, int depth) {
+    const auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
+    const VarRef ref{static_cast<uint32_t>(pick(3)), pick(3) == 0};
+    if (depth == 0 || pick(4) == 0) {
+        switch (pick(3)) {
+            case 0: return bit_formula(ref, vars[ref.var], static_cast<uint32_t>(pick(3)));
+            case 1: {
+                const VarRef other{static_cast<uint32_t>(pick(3)), pick(3) == 0};
+                LinearSum sum = LinearSum::of(ref) + LinearSum::of(other);
+                if (pick(2) == 0) sum = LinearSum::of(ref) - LinearSum::of(other);
+                return Formula::compare(sum, static_cast<CmpOp>(pick(6)), LinearSum::of(pick(7) - 2));
+            }
+            default: return Formula::atom(VarRef{3, pick(2) == 1});
+        }
+    }
+    Formula x = random_formula(rng, vars, depth - 1);
+    Formula y = random_formula(rng, vars, depth - 1);
+    switch (pick(6)) {
+        case 0: return Formula::negate(x);
+        case 1: return Formula::conj({x, y, random_formula(rng, vars, depth - 1)});
+        case 2: return Formula::disj({x, y});
+        case 3: return Formula::exclusive_or(x, y);
+        case 4: return Formula::iff(x, y);
+        default: return Formula::implies(x, y);
+    }
+}
+
+TEST(SlugsSlugsin, RecoveredFormulasAgreeOnEveryValuationOfTheDomains) {
+    const std::vector<Variable> vars = recovery_variables();
+    std::mt19937 rng(13);
+    uint64_t before = 0;
+    uint64_t after = 0;
+    for (int i = 0; i < 300; ++i) {
+        const Formula f = random_formula(rng, vars, 4);
+        const Formula g = recover_integers(f, vars);
+        before += tree_size(f);
+        after += tree_size(g);
+        ASSERT_EQ(disagreement(f, g, vars), "") << to_string(f, vars) << "\nrecovered as " << to_string(g, vars);
+    }
+    EXPECT_LT(after, before);  // the recovery does replace subformulas by smaller ones
+}
+
+TEST(SlugsSlugsin, CompilerCircuitsBecomeComparisonsAgain) {
+    // Through gr1x's slugsin writer: sums and comparisons as adders and comparators over the
+    // bits, on domains that fill their bits and domains that do not (p: 0...10, q: -3...4).
+    const char* text =
+        "[INPUT]\np:0...10\nq:-3...4\n[OUTPUT]\nr:0...3\nt:1...6\nz\n[SYS_TRANS]\n"
+        "p' <= p + 1\nq = r'\np + q + r <= 4\nt' = t + 1\np = 2 & r <= 2\nq' != q\nz' -> p' + 2 > t\n"
+        "r = 1 | r = 3\nr + r + 1 >= t'\n";
+    const Gr1Spec spec = parse_structuredslugs(text, "c.structuredslugs");
+    const Gr1Spec back = parse_slugsin(write_slugsin(spec), "c.slugsin");
+    ASSERT_EQ(back.part(Part::SysTrans).size(), spec.part(Part::SysTrans).size());
+    for (size_t i = 0; i < spec.part(Part::SysTrans).size(); ++i) {
+        const Formula& f = spec.part(Part::SysTrans)[i].formula;
+        const Formula& g = back.part(Part::SysTrans)[i].formula;
+        SCOPED_TRACE(to_string(f, spec.variables) + " read back as " + to_string(g, back.variables));
+        EXPECT_EQ(disagreement(f, g, spec.variables), "");
+        EXPECT_LE(tree_size(g), tree_size(f) + 1);  // the circuit is gone (it has hundreds of gates)
+    }
+    EXPECT_EQ(back.part(Part::SysTrans)[0].formula.kind(), Kind::Cmp);
+    EXPECT_EQ(back.part(Part::SysTrans)[2].formula.kind(), Kind::Cmp);
+}
+
+// An invariant: the slugsin form that gr1x writes, read back, is the same game (the same
+// verdict, states and edges), on every random spec of the shared oracle folder.
+TEST(SlugsSlugsin, ExportedRandomSpecsAreTheSameGame) {
+    GR1X_REQUIRE_SHARED();
+    size_t files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(test::shared_path("oracle/random"))) {
+        if (e.path().extension() != ".structuredslugs") continue;
+        SCOPED_TRACE(e.path().string());
+        ++files;
+        const Gr1Spec spec = read_structuredslugs(e.path().string());
+        const Gr1Spec back = parse_slugsin(write_slugsin(spec), "back.slugsin");
+        // Every variable kept in the state: a variable read only in a tautology (`s | !s`) is
+        // left out of the state in one form and not in the other.
+        SolveOptions o;
+        o.drop_unread_variables = false;
+        const SolveResult a = solve(spec, o);
+        const SolveResult b = solve(back, o);
+        EXPECT_EQ(a.realizable, b.realizable);
+        EXPECT_EQ(a.stats.states, b.stats.states);
+        EXPECT_EQ(a.stats.env_moves, b.stats.env_moves);
+        EXPECT_EQ(a.stats.edges, b.stats.edges);
+    }
+    EXPECT_EQ(files, 300U);
 }
 
 }  // namespace

@@ -16,16 +16,15 @@ std::optional<T> parse_number(std::string_view s) {
     return value;
 }
 
-// lo <= value <= hi as one formula, leaving out bounds that the domain implies.
-Formula interval(VarRef ref, const Variable& var, int64_t a, int64_t b) {
+}  // namespace
+
+Formula value_interval(VarRef ref, const Variable& var, int64_t a, int64_t b) {
     if (a == b) return Formula::equals(ref, static_cast<int32_t>(a));
     std::vector<Formula> bounds;
     if (a > var.lo) bounds.push_back(Formula::compare(LinearSum::of(ref), CmpOp::Ge, LinearSum::of(a)));
     if (b < var.hi) bounds.push_back(Formula::compare(LinearSum::of(ref), CmpOp::Le, LinearSum::of(b)));
     return Formula::conj(std::move(bounds));
 }
-
-}  // namespace
 
 bool fills_its_bits(int64_t lo, int64_t hi) {
     const int64_t size = hi - lo + 1;
@@ -68,7 +67,7 @@ Formula bit_formula(VarRef ref, const Variable& var, uint32_t k) {
     std::vector<Formula> pieces;
     for (int64_t start = half; start <= span; start += period) {
         const int64_t stop = std::min(start + half - 1, span);
-        pieces.push_back(interval(ref, var, var.lo + start, var.lo + stop));
+        pieces.push_back(value_interval(ref, var, var.lo + start, var.lo + stop));
     }
     return Formula::disj(std::move(pieces));
 }

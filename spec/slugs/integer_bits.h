@@ -32,6 +32,10 @@ struct BitName {
 // nullopt when `name` is not of either form (it is then an ordinary Boolean name).
 [[nodiscard]] std::optional<BitName> parse_bit_name(std::string_view name);
 
+// a <= ref <= b (lo <= a <= b <= hi) as one formula: `ref = a` when a = b, otherwise the bounds
+// that the domain var.lo..var.hi does not imply (TRUE when it implies both).
+[[nodiscard]] Formula value_interval(VarRef ref, const Variable& var, int64_t a, int64_t b);
+
 // "bit k of (value - lo) is 1" as a formula over `ref` (a variable with domain var.lo..var.hi):
 // a disjunction of value intervals, built from comparisons.
 [[nodiscard]] Formula bit_formula(VarRef ref, const Variable& var, uint32_t k);

@@ -3,6 +3,7 @@
 #include <set>
 
 #include "spec/slugs/integer_bits.h"
+#include "spec/slugs/integer_recovery.h"
 #include "spec/slugs/prefix_names.h"
 #include "spec/slugs/prefix_parser.h"
 #include "spec/slugs/slugsin_variables.h"
@@ -67,6 +68,7 @@ public:
                 limits_.insert({*limit, sl.section});
                 continue;
             }
+            f = recover_integers(f, spec_.variables);
             const Part part = part_of(sl.section);
             Provenance p{
                 part, Origin::User, SourcePos{filename_, sl.line.number, 1}, std::string(sl.line.text), 0, {}, {}, {}};
