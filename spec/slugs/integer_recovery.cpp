@@ -226,7 +226,16 @@ private:
     Bits table(const Formula& f, const Frame& frame, std::unordered_map<const void*, Bits>& memo) {
         const size_t words = frame.words();
         work_ += words;
-        if (is_leaf(f)) return leaf_table(f, frame);
+        if (f.kind() == Kind::Cmp) {  // shared by many gates: a comparison node is known by its sum
+            const void* key = &f.sum();
+            if (const auto it = memo.find(key); it != memo.end()) return it->second;
+            work_ += frame.count;
+            return memo.emplace(key, leaf_table(f, frame)).first->second;
+        }
+        if (is_leaf(f)) {
+            work_ += frame.count;
+            return leaf_table(f, frame);
+        }
         if (const auto it = memo.find(key_of(f)); it != memo.end()) return it->second;
         const auto kids = f.children();
         Bits out = table(kids[0], frame, memo);
@@ -253,18 +262,35 @@ private:
         return memo.emplace(key_of(f), std::move(out)).first->second;
     }
 
-    Bits leaf_table(const Formula& f, const Frame& frame) {
-        Bits out(frame.words(), 0);
-        work_ += frame.count;
+    // A constant, an atom or a comparison, valuation by valuation (the frame's values counted
+    // up digit by digit).
+    static Bits leaf_table(const Formula& f, const Frame& frame) {
+        Bits out(frame.words(), f.kind() == Kind::Const && f.value() ? ~uint64_t{0} : 0);
+        if (f.kind() == Kind::Const) {
+            clear_tail(out, frame.count);
+            return out;
+        }
+        struct Term {
+            size_t position;
+            int64_t coeff;
+        };
+        std::vector<Term> terms;
+        int64_t constant = 0;
+        CmpOp op = CmpOp::Ne;  // an atom: value != 0
+        if (f.kind() == Kind::Atom) {
+            terms.push_back({frame.position(f.var()), 1});
+        } else {
+            for (const auto& [ref, coeff] : f.sum().terms) terms.push_back({frame.position(ref), coeff});
+            constant = f.sum().constant;
+            op = f.cmp_op();
+        }
+        std::vector<uint64_t> digit(frame.refs.size(), 0);
         for (uint64_t i = 0; i < frame.count; ++i) {
-            bool holds = f.kind() == Kind::Const && f.value();
-            if (f.kind() == Kind::Atom) holds = frame.value(i, frame.position(f.var())) != 0;
-            if (f.kind() == Kind::Cmp) {
-                int64_t s = f.sum().constant;
-                for (const auto& [ref, coeff] : f.sum().terms) s += coeff * frame.value(i, frame.position(ref));
-                holds = compare_holds(s, f.cmp_op());
-            }
-            if (holds) set_bit(out, i);
+            int64_t sum = constant;
+            for (const Term& t : terms)
+                sum += t.coeff * (frame.lo[t.position] + static_cast<int64_t>(digit[t.position]));
+            if (compare_holds(sum, op)) set_bit(out, i);
+            for (size_t j = 0; j < digit.size() && ++digit[j] == frame.size[j]; ++j) digit[j] = 0;
         }
         return out;
     }
