@@ -2,8 +2,9 @@
 // `x = y` or `a + b + c <= 4` as adders and comparators over the bits of x, y, ...; read back
 // (integer_bits.h), each bit is a set of values and the circuit a large tree that the solver
 // evaluates gate by gate. recover_integers finds, from the top down, each subformula over a
-// few integer variables that is, on their domains, a linear comparison (small coefficients) or,
-// over one variable, a set of values, and puts that comparison in its place.
+// few integer variables that is, on their domains, a set of values of one variable, a product of
+// such sets, or a linear comparison with small coefficients, and puts that in its place (judged
+// by its truth table over the domains, so values outside them play no part).
 #pragma once
 
 #include <vector>
