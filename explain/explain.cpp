@@ -1,6 +1,7 @@
 // The analysis pipeline: solve, diagnose, extract the core, verify it, minimize it.
 #include <algorithm>
 #include <chrono>
+#include <string>
 
 #include "explain/closure_core.h"
 #include "explain/core_check.h"
@@ -38,8 +39,17 @@ CoreSet coarse_core(const Gr1Spec& spec, const Diagnosis& d) {
 
 // Minimization by realizability over every guarantee: always sound, used when no
 // unrolling depth gives a verified core.
+// A note when deletion kept lines whose checks reached their own cap (MinimalCore::undecided).
+void note_undecided(const MinimalCore& m, Explanation& e) {
+    if (m.undecided == 0) return;
+    e.notes.push_back(std::to_string(m.undecided) +
+                      " realizability check(s) reached the cap of a check's own arena (16 times the spec's states "
+                      "or its memory): their lines are kept, so the core is unrealizable but may not be minimal");
+}
+
 void fall_back_to_realizability(RealizabilityOracle& oracle, Explanation& e) {
     const MinimalCore m = minimize_core(oracle, {});
+    note_undecided(m, e);
     e.core = core_of(m.core);
     e.method = "realizability";
     e.verified = true;
@@ -56,10 +66,16 @@ MinimalCore trim(RealizabilityOracle& oracle, Explanation& e, bool seed_unrealiz
     const std::vector<bool> seed = keep_vector(oracle.groups(), e.core);
     const MinimalCore m = minimize_core(oracle, seed, MinimizeMethod::Deletion, seed_unrealizable);
     e.verify_checks += m.realizability_checks;
+    note_undecided(m, e);
     const CoreSet trimmed = core_of(m.core);
     if (seed_unrealizable && core_size(trimmed) == core_size(e.core)) {
         ++e.verify_checks;
-        e.verified = !oracle.realizable(seed);
+        const std::optional<bool> r = oracle.try_realizable(seed);
+        if (!r)
+            e.notes.push_back(
+                "the closure's core is unrealizable by construction; the check that confirms it "
+                "reached the cap of a check's own arena");
+        e.verified = !r.value_or(false);
         if (!e.verified) {
             e.notes.push_back("the closure's core is realizable (internal inconsistency)");
             return m;
@@ -144,6 +160,7 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
     SolveOptions oo = oracle_options(options.solve);
     oo.init = init;
     RealizabilityOracle oracle(spec, guarantee_groups(spec, init), oo, &budget);
+    oracle.set_check_cap(focus_limits(e, oracle.groups().size()));
     const std::vector<bool> all(oracle.groups().size(), true);
     oracle.record(all, false);
     auto t0 = std::chrono::steady_clock::now();
@@ -166,8 +183,10 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
         e.minimal = trimmed;
         e.minimal->realizability_checks = 0;  // already counted among the core's checks
     }
-    if (options.minimize && !e.minimal)
+    if (options.minimize && !e.minimal) {
         e.minimal = minimize_core(oracle, keep_vector(oracle.groups(), e.sat_core), options.minimize_method);
+        note_undecided(*e.minimal, e);
+    }
     if (options.all_cores > 0) {
         oracle.focus(all, focus_limits(e, all.size()));
         e.all_cores = enumerate_cores(oracle, options.all_cores);

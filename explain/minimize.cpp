@@ -73,6 +73,22 @@ bool RealizabilityOracle::realizable(const std::vector<bool>& asked) {
     return result;
 }
 
+std::optional<bool> RealizabilityOracle::try_realizable(const std::vector<bool>& keep) {
+    if (!check_cap_ || kept(keep)) return realizable(keep);  // a labelled check builds no arena
+    capped_ = true;
+    try {
+        const bool r = realizable(keep);
+        capped_ = false;
+        return r;
+    } catch (const OwnCapReached&) {  // a limit of the run still stops the explanation
+        capped_ = false;
+        return std::nullopt;
+    } catch (...) {
+        capped_ = false;
+        throw;
+    }
+}
+
 bool RealizabilityOracle::solve_labelled(const KeptConjuncts& keep) {
     const InitSemantics init = options_.init.value_or(spec_.init);
     if (superset_ && superset_->covers(keep) && superset_->proves_realizable(keep)) {
@@ -118,7 +134,9 @@ std::optional<KeptConjuncts> RealizabilityOracle::kept(const std::vector<bool>& 
 bool RealizabilityOracle::solve_directly(const std::vector<bool>& keep) {
     ++arena_builds_;
     const Gr1Spec restricted = restrict_guarantees(spec_, groups_, keep);
-    return (budget_ != nullptr ? solve(restricted, options_, *budget_) : solve(restricted, options_)).realizable;
+    ResourceBudget budget = budget_ != nullptr ? *budget_ : ResourceBudget(limits_of(options_));
+    if (capped_) budget = budget.within(check_cap_->states, check_cap_->bytes);
+    return solve(restricted, options_, budget).realizable;
 }
 
 void RealizabilityOracle::record(const std::vector<bool>& keep, bool realizable) {
@@ -183,14 +201,19 @@ void RealizabilityOracle::unfocus() {
 
 namespace {
 
-// Deletion inside `core`, which is unrealizable.
-void delete_members(RealizabilityOracle& oracle, std::vector<bool>& core) {
+// Deletion inside `core`, which is unrealizable; returns how many members were kept
+// because their check was undecided (RealizabilityOracle::try_realizable).
+uint32_t delete_members(RealizabilityOracle& oracle, std::vector<bool>& core) {
     oracle.expect_subsets_of(core);
+    uint32_t undecided = 0;
     for (size_t g = 0; g < core.size(); ++g) {
         if (!core[g]) continue;
         core[g] = false;
-        if (oracle.realizable(core)) core[g] = true;  // g is needed
+        const std::optional<bool> r = oracle.try_realizable(core);
+        undecided += r ? 0 : 1;
+        if (!r || *r) core[g] = true;  // g is needed, or not known to be unneeded
     }
+    return undecided;
 }
 
 // QuickXplain's recursion: `background` (a set of groups) plus some subset of `candidates`
@@ -226,8 +249,9 @@ MinimalCore minimize_core(RealizabilityOracle& oracle, const std::vector<bool>& 
     if (oracle.realizable(core)) throw std::logic_error("minimize_core: the specification is realizable");
     if (seed.size() == n && (seed_unrealizable || !oracle.realizable(seed)))
         core = seed;  // only the seed's members are tried
+    MinimalCore out;
     if (method == MinimizeMethod::Deletion) {
-        delete_members(oracle, core);
+        out.undecided = delete_members(oracle, core);
     } else {
         std::vector<size_t> candidates;
         for (size_t g = 0; g < n; ++g)
@@ -237,7 +261,6 @@ MinimalCore minimize_core(RealizabilityOracle& oracle, const std::vector<bool>& 
         if (!candidates.empty())
             for (const size_t g : quickxplain(oracle, background, true, candidates)) core[g] = true;
     }
-    MinimalCore out;
     out.method = method;
     for (size_t g = 0; g < n; ++g)
         if (core[g]) out.core.push_back(oracle.groups()[g]);

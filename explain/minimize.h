@@ -54,6 +54,12 @@ public:
                         ResourceBudget* budget = nullptr);
     // Is the spec restricted to `keep` realizable?
     bool realizable(const std::vector<bool>& keep);
+    // The same, or nullopt when the check's own arena would exceed the check cap
+    // (set_check_cap, where it is below the run's limits; a limit of the run, --timeout or a
+    // smaller --max-states or --max-memory, still throws ResourceLimit).
+    std::optional<bool> try_realizable(const std::vector<bool>& keep);
+    // The most a check's own arena may hold for try_realizable (default: no cap of its own).
+    void set_check_cap(const FocusLimits& cap) { check_cap_ = cap; }
     // Records an answer known otherwise (e.g. the whole spec, already solved).
     void record(const std::vector<bool>& keep, bool realizable);
     // Builds the labelled arena for the subsets of `universe` (the groups outside it
@@ -97,6 +103,8 @@ private:
     std::optional<SupersetWinning> superset_;  // expected_, solved exactly
     std::vector<size_t> label_group_;          // per droppable entry (sys_trans, sys_init, sys_goals order): its group
     std::vector<bool> idle_;                   // per group: an idle safety (explain/idle_guarantees.h), always kept
+    std::optional<FocusLimits> check_cap_;     // try_realizable's
+    bool capped_ = false;                      // a try_realizable check is running
     ResourceBudget* budget_;
     MemoryCharge labelled_charge_;  // the labelled arena, the solved superset and the memo of answers
 };
@@ -111,6 +119,9 @@ struct MinimalCore {
     MinimizeMethod method = MinimizeMethod::Deletion;
     uint32_t realizability_checks = 0;   // solver calls this minimization made (memo hits are free)
     uint32_t plain_deletion_checks = 0;  // what a plain deletion over all guarantees needs: one per group
+    // Deletion only: members kept because their check reached the oracle's check cap (the
+    // result is then unrealizable but maybe not minimal).
+    uint32_t undecided = 0;
 };
 
 // A minimal unrealizable subset of the groups, trying `seed` first: groups outside the

@@ -32,8 +32,9 @@ std::string byte_size(uint64_t bytes) {
 }
 
 void ResourceBudget::memory_exceeded(uint64_t bytes, const std::string& where) const {
-    throw ResourceLimit("beyond --max-memory " + byte_size(limits_.max_memory_bytes) + " (" + byte_size(bytes) +
-                        " needed) " + where);
+    const std::string rest = byte_size(limits_.max_memory_bytes) + " (" + byte_size(bytes) + " needed) " + where;
+    if (capped_memory_) throw OwnCapReached("beyond a cap of " + rest);
+    throw ResourceLimit("beyond --max-memory " + rest);
 }
 
 void ResourceBudget::timed_out(const std::string& where) const {
@@ -43,6 +44,8 @@ void ResourceBudget::timed_out(const std::string& where) const {
 }
 
 void ResourceBudget::states_exceeded(const std::string& where) const {
+    if (capped_states_)
+        throw OwnCapReached("beyond a cap of " + std::to_string(limits_.max_states) + " states " + where);
     throw ResourceLimit("beyond --max-states " + std::to_string(limits_.max_states) + " " + where);
 }
 

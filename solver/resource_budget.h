@@ -29,6 +29,13 @@ struct ResourceLimits {
     std::optional<Deadline> deadline;
 };
 
+// A cap of a nested phase (ResourceBudget::within) was reached, not a limit of the run: the
+// caller may give up that phase and go on.
+class OwnCapReached : public ResourceLimit {
+public:
+    using ResourceLimit::ResourceLimit;
+};
+
 class ResourceBudget {
 public:
     explicit ResourceBudget(ResourceLimits limits) : limits_(limits) {}
@@ -70,12 +77,18 @@ public:
         if (states > limits_.max_states) states_exceeded(how_far());
     }
     // The same budget with at most `states` states per arena and at most `bytes` held or
-    // allocated beyond what it holds now (a nested phase's own caps).
+    // allocated beyond what it holds now (a nested phase's own caps). Where a cap is below
+    // the limit of the run, reaching it throws OwnCapReached.
     [[nodiscard]] ResourceBudget within(uint64_t states, uint64_t bytes) const {
         ResourceBudget b = *this;
-        b.limits_.max_states = std::min(states, b.limits_.max_states);
-        if (bytes < b.limits_.max_memory_bytes - std::min(held_, b.limits_.max_memory_bytes))
+        if (states < b.limits_.max_states) {
+            b.limits_.max_states = states;
+            b.capped_states_ = true;
+        }
+        if (bytes < b.limits_.max_memory_bytes - std::min(held_, b.limits_.max_memory_bytes)) {
             b.limits_.max_memory_bytes = held_ + bytes;
+            b.capped_memory_ = true;
+        }
         return b;
     }
 
@@ -89,6 +102,8 @@ private:
 
     ResourceLimits limits_;
     uint64_t held_ = 0;
+    bool capped_states_ = false;                                      // within() lowered max_states
+    bool capped_memory_ = false;                                      // within() lowered max_memory_bytes
     std::shared_ptr<uint64_t> peak_ = std::make_shared<uint64_t>(0);  // shared with the copies
 };
 
@@ -149,6 +164,8 @@ template <class Phase, class F>
 decltype(auto) in_phase(Phase&& phase, F&& f) {
     try {
         return f();
+    } catch (const OwnCapReached& e) {
+        throw OwnCapReached(std::string(e.what()) + " (in " + phase() + ")");
     } catch (const ResourceLimit& e) {
         throw ResourceLimit(std::string(e.what()) + " (in " + phase() + ")");
     }

@@ -170,6 +170,43 @@ TEST(MinimalCores, EnumerationFindsEveryInterchangeableCore) {
     }
 }
 
+// Deletion whose checks reach the oracle's check cap keeps those members and counts them:
+// with a cap of one state most checks are undecided, and the result stays unrealizable.
+// Without the cap the result is a minimal core; a limit of the run below the cap still stops it.
+TEST(MinimalCores, ChecksBeyondTheirCapKeepTheirMembersAndSaySo) {
+    size_t undecided_cases = 0;
+    size_t stopped = 0;
+    for (const auto& c : unrealizable_cases(40)) {
+        const auto cores = brute_force_cores(c.spec, c.groups);
+        RealizabilityOracle capped(c.spec, c.groups, SolveOptions{});
+        capped.set_check_cap({1, uint64_t{1} << 40});
+        const MinimalCore m = minimize_core(capped, {});
+        EXPECT_LE(m.undecided, m.core.size());
+        EXPECT_FALSE(realizable_direct(c.spec, c.groups, subset_of(c.groups, m.core)));
+        undecided_cases += m.undecided > 0 ? 1 : 0;
+        RealizabilityOracle free(c.spec, c.groups, SolveOptions{});
+        const MinimalCore f = minimize_core(free, {});
+        EXPECT_EQ(f.undecided, 0U);
+        EXPECT_TRUE(cores.count(subset_of(c.groups, f.core)));
+        SolveOptions small;  // the run's own limit below the cap: it stops the deletion
+        small.max_states = 1;
+        RealizabilityOracle limited(c.spec, c.groups, small);
+        limited.set_check_cap({1000, uint64_t{1} << 40});
+        limited.record(std::vector<bool>(c.groups.size(), true), false);
+        bool threw = false;
+        try {
+            (void)minimize_core(limited, {});
+        } catch (const OwnCapReached&) {
+            ADD_FAILURE() << "the run's limit was taken for the check's cap";
+        } catch (const ResourceLimit&) {
+            threw = true;
+        }
+        stopped += threw ? 1 : 0;
+    }
+    EXPECT_GT(undecided_cases, 20U);
+    EXPECT_GT(stopped, 20U);
+}
+
 // The pipeline on random unrealizable specs: the SAT core is verified (or the pipeline fell
 // back to realizability and says so), and the core and the minimal core pass both checks
 // done here directly: unrealizable, each one-removed subset realizable.
