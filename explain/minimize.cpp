@@ -75,17 +75,14 @@ bool RealizabilityOracle::realizable(const std::vector<bool>& asked) {
 
 std::optional<bool> RealizabilityOracle::try_realizable(const std::vector<bool>& keep) {
     if (!check_cap_ || kept(keep)) return realizable(keep);  // a labelled check builds no arena
-    capped_ = true;
+    struct Uncap {
+        bool& capped;
+        ~Uncap() { capped = false; }
+    } uncap{capped_ = true};
     try {
-        const bool r = realizable(keep);
-        capped_ = false;
-        return r;
+        return realizable(keep);
     } catch (const OwnCapReached&) {  // a limit of the run still stops the explanation
-        capped_ = false;
         return std::nullopt;
-    } catch (...) {
-        capped_ = false;
-        throw;
     }
 }
 

@@ -51,9 +51,9 @@ std::vector<Field> split_fields(std::string_view line, uint32_t first_column) {
     std::vector<Field> out;
     size_t i = 0;
     while (i < line.size()) {
-        while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i])) != 0) ++i;
+        while (i < line.size() && is_space(line[i])) ++i;
         const size_t start = i;
-        while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i])) == 0) ++i;
+        while (i < line.size() && !is_space(line[i])) ++i;
         if (i > start)
             out.push_back({std::string(line.substr(start, i - start)), first_column + static_cast<uint32_t>(start)});
     }
