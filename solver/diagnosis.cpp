@@ -19,9 +19,11 @@ std::string_view failure_name(Failure f) {
 
 namespace {
 
-bool wins(const Arena& a, const GoalSets& goals, InitSemantics init, const ResourceBudget* budget) {
+// `safe`: the arena's safety region when known (SysFixpoint::safe), else null.
+bool wins(const Arena& a, const GoalSets& goals, InitSemantics init, const ResourceBudget* budget, const Bitset* safe) {
     SysFixpointOptions o;
     o.budget = budget;
+    o.safe_region = safe;
     o.keep_going = [&](const Bitset& upper) { return initial_condition_holds(a, upper, init); };
     const SysFixpoint fp = solve_sys_fixpoint(a, goals, o);
     return fp.complete && initial_condition_holds(a, fp.winning, init);
@@ -29,29 +31,41 @@ bool wins(const Arena& a, const GoalSets& goals, InitSemantics init, const Resou
 
 GoalSets goals_of(const Arena& a) { return GoalSets{a.env_goals, a.sys_goals}; }
 
-// States from which some path (both players cooperating: any move, any reply) meets every
-// goal of `goals` infinitely often: backward reachability from the fair strongly connected
-// components (those with an internal edge in each goal), and from the states not expanded
-// when `unexpanded_too`. Linear in the arena.
-Bitset fair_reachable(const Arena& a, const std::vector<const Bitset*>& goals, bool unexpanded_too) {
-    const uint32_t n = a.num_states();
-    const StateComponents sc = state_components(a);
-    const std::vector<uint32_t>& comp = sc.component;
-    const uint32_t comps = sc.count;
-    std::vector<std::vector<bool>> covered(comps, std::vector<bool>(goals.size(), false));
-    for (uint32_t e = 0; e < a.num_edges(); ++e) {
-        const uint32_t s = a.move_state[a.edge_move[e]];
-        const uint32_t t = a.edge_target[e];
-        if (comp[s] != comp[t]) continue;
-        for (size_t i = 0; i < goals.size(); ++i)
-            if (goals[i]->test(e)) covered[comp[s]][i] = true;
+// Per component of `sc`: does some cycle inside it meet every goal of `goals` (an internal
+// edge in each)? Linear in the arena; a component stops being looked at once it is fair.
+std::vector<bool> fair_components(const Arena& a, const StateComponents& sc, const std::vector<const Bitset*>& goals) {
+    const auto k = static_cast<uint32_t>(goals.size());
+    std::vector<uint32_t> missing(sc.count, k);  // per component: the goals no internal edge met yet
+    std::vector<bool> met(size_t{sc.count} * k, false);
+    std::vector<bool> internal(sc.count, false);
+    for (uint32_t s = 0; s < a.num_states(); ++s) {
+        const uint32_t c = sc.component[s];
+        if (internal[c] && missing[c] == 0) continue;
+        for (uint32_t e = a.edge_begin[a.move_begin[s]]; e < a.edge_begin[a.move_begin[s + 1]]; ++e) {
+            if (sc.component[a.edge_target[e]] != c) continue;
+            internal[c] = true;
+            for (uint32_t i = 0; i < k && missing[c] > 0; ++i)
+                if (!met[size_t{c} * k + i] && goals[i]->test(e)) {
+                    met[size_t{c} * k + i] = true;
+                    --missing[c];
+                }
+            if (missing[c] == 0) break;
+        }
     }
+    std::vector<bool> fair(sc.count);
+    for (uint32_t c = 0; c < sc.count; ++c) fair[c] = internal[c] && missing[c] == 0 && k > 0;
+    return fair;
+}
+
+// States from which some path (both players cooperating: any move, any reply) meets every
+// goal infinitely often: backward reachability from the fair components, and from the
+// states not expanded when `unexpanded_too`. Linear in the arena.
+Bitset fair_reachable(const Arena& a, const StateComponents& sc, const std::vector<bool>& fair, bool unexpanded_too) {
+    const uint32_t n = a.num_states();
     Bitset good(n);
     std::vector<uint32_t> queue;
     for (uint32_t s = 0; s < n; ++s) {
-        const auto& c = covered[comp[s]];
-        const bool fair = std::all_of(c.begin(), c.end(), [](bool b) { return b; }) && !c.empty();
-        if (fair || (unexpanded_too && s >= a.expanded)) {
+        if (fair[sc.component[s]] || (unexpanded_too && s >= a.expanded)) {
             good.set(s);
             queue.push_back(s);
         }
@@ -69,23 +83,73 @@ Bitset fair_reachable(const Arena& a, const std::vector<const Bitset*>& goals, b
     return good;
 }
 
+// States from which some infinite path (any move, any reply) leaves: the greatest set in
+// which every state has an edge into the set; the states not expanded belong to it when
+// `unexpanded_too`. Where every goal is TRUE it is fair_reachable, without the components.
+Bitset infinite_paths(const Arena& a, bool unexpanded_too) {
+    const uint32_t n = a.num_states();
+    Bitset x(n, true);
+    std::vector<uint32_t> count(n);
+    std::vector<uint32_t> queue;
+    for (uint32_t s = 0; s < n; ++s) {
+        count[s] = a.edge_begin[a.move_begin[s + 1]] - a.edge_begin[a.move_begin[s]];
+        if (count[s] == 0 && !(unexpanded_too && s >= a.expanded)) {
+            x.reset(s);
+            queue.push_back(s);
+        }
+    }
+    for (size_t h = 0; h < queue.size(); ++h) {
+        const uint32_t t = queue[h];
+        for (uint32_t k = a.rev_begin[t]; k < a.rev_begin[t + 1]; ++k) {
+            const uint32_t s = a.move_state[a.edge_move[a.rev_edge[k]]];
+            if (--count[s] == 0 && x.test(s)) {
+                x.reset(s);
+                queue.push_back(s);
+            }
+        }
+    }
+    return x;
+}
+
+bool all_true(const std::vector<const Bitset*>& goals) {
+    return std::all_of(goals.begin(), goals.end(), [](const Bitset* g) { return g->count() == g->size(); });
+}
+
+Bitset fair_reachable(const Arena& a, const std::vector<const Bitset*>& goals) {
+    if (all_true(goals)) return infinite_paths(a, false);
+    const StateComponents sc = state_components(a);
+    return fair_reachable(a, sc, fair_components(a, sc, goals), false);
+}
+
 }  // namespace
 
 std::optional<bool> cooperatively_satisfiable(const Arena& a, InitSemantics init) {
     std::vector<const Bitset*> goals;
     for (const auto& g : a.env_goals) goals.push_back(&g);
     for (const auto& g : a.sys_goals) goals.push_back(&g);
-    const auto holds = [&](bool unexpanded_too) {
-        const Bitset z = fair_reachable(a, goals, unexpanded_too);
-        const auto& starts = a.init_group_states;
-        auto in_z = [&](uint32_t s) { return z.test(s); };
-        return init == InitSemantics::All ? std::all_of(starts.begin(), starts.end(), in_z)
-                                          : std::any_of(starts.begin(), starts.end(), in_z);
+    const auto& starts = a.init_group_states;
+    const auto holds = [&](auto&& in) {
+        return init == InitSemantics::All ? std::all_of(starts.begin(), starts.end(), in)
+                                          : std::any_of(starts.begin(), starts.end(), in);
+    };
+    // Every goal TRUE: a fair cycle is any cycle, and no components are needed.
+    const bool any_cycle = all_true(goals);
+    StateComponents sc;
+    std::vector<bool> fair;
+    if (!any_cycle) {
+        sc = state_components(a);
+        fair = fair_components(a, sc, goals);
+        // Starts inside fair components need no search (the usual case).
+        if (holds([&](uint32_t s) { return static_cast<bool>(fair[sc.component[s]]); })) return true;
+    }
+    const auto reach = [&](bool unexpanded_too) {
+        const Bitset z = any_cycle ? infinite_paths(a, unexpanded_too) : fair_reachable(a, sc, fair, unexpanded_too);
+        return holds([&](uint32_t s) { return z.test(s); });
     };
     // A fair cycle among expanded states is one of the whole arena; with the states not
     // expanded counted as fair, a "no" is one of the whole arena too.
-    if (holds(false)) return true;
-    if (a.complete() || !holds(true)) return false;
+    if (reach(false)) return true;
+    if (a.complete() || !reach(true)) return false;
     return std::nullopt;
 }
 
@@ -99,7 +163,7 @@ std::string goal_words(const Gr1Spec& spec, uint32_t j) {
 }
 
 void diagnose_vacuity(const Gr1Spec& spec, const Arena& a, InitSemantics init, Diagnosis& d,
-                      const ResourceBudget* budget) {
+                      const ResourceBudget* budget, const Bitset* safe) {
     if (a.num_init_groups() == 0) {
         d.vacuous = true;
         d.findings.emplace_back("Environment initial condition is unsatisfiable.");
@@ -122,11 +186,11 @@ void diagnose_vacuity(const Gr1Spec& spec, const Arena& a, InitSemantics init, D
     }
     GoalSets g = goals_of(a);
     g.sys.assign(1, Bitset(a.num_edges()));  // the robot aims only at breaking the assumptions
-    if (!wins(a, g, init, budget)) return;
+    if (!wins(a, g, init, budget, safe)) return;
     d.vacuous = true;
     std::vector<const Bitset*> env_goals;
     for (const auto& goal : a.env_goals) env_goals.push_back(&goal);
-    const Bitset keepable = fair_reachable(a, env_goals, false);
+    const Bitset keepable = fair_reachable(a, env_goals);
     bool from_start = true;
     for (const uint32_t s : a.init_group_states) from_start = from_start && keepable.test(s);
     (void)spec;
@@ -144,9 +208,16 @@ void diagnose_vacuity(const Gr1Spec& spec, const Arena& a, InitSemantics init, D
 }
 
 void diagnose_failure(const Gr1Spec& spec, const Arena& a, InitSemantics init, Diagnosis& d,
-                      const ResourceBudget* budget) {
-    GoalSets safety{{Bitset(a.num_edges(), true)}, {Bitset(a.num_edges(), true)}};
-    d.failure = wins(a, safety, init, budget) ? Failure::Livelock : Failure::Deadlock;
+                      const ResourceBudget* budget, const Bitset* safe) {
+    // Every goal TRUE: the robot wins exactly on the safety region.
+    bool safety_wins = false;
+    if (safe != nullptr) {
+        safety_wins = initial_condition_holds(a, *safe, init);
+    } else {
+        GoalSets safety{{Bitset(a.num_edges(), true)}, {Bitset(a.num_edges(), true)}};
+        safety_wins = wins(a, safety, init, budget, nullptr);
+    }
+    d.failure = safety_wins ? Failure::Livelock : Failure::Deadlock;
     const std::optional<bool> satisfiable = cooperatively_satisfiable(a, init);
     GR1X_ASSERT(satisfiable.has_value());  // solve() builds the whole arena otherwise
     d.unsatisfiable = !*satisfiable;
@@ -156,7 +227,7 @@ void diagnose_failure(const Gr1Spec& spec, const Arena& a, InitSemantics init, D
         GoalSets g = goals_of(a);
         for (uint32_t i = 1; i <= a.sys_goals.size(); ++i) {
             g.sys.assign(a.sys_goals.begin(), a.sys_goals.begin() + i);
-            if (!wins(a, g, init, budget)) {
+            if (!wins(a, g, init, budget, safe)) {
                 d.culprit_goal = i - 1;
                 break;
             }
@@ -186,7 +257,7 @@ void diagnose_failure(const Gr1Spec& spec, const Arena& a, InitSemantics init, D
 }  // namespace
 
 Diagnosis diagnose(const Gr1Spec& spec, const Arena& arena, InitSemantics init, bool realizable,
-                   const ResourceBudget* budget) {
+                   const ResourceBudget* budget, const Bitset* safe_region) {
     if (budget != nullptr) {
         // Copies of the goal sets (edges), the strongly connected components (states).
         const uint64_t goals = arena.env_goals.size() + arena.sys_goals.size() + 2;
@@ -196,10 +267,10 @@ Diagnosis diagnose(const Gr1Spec& spec, const Arena& arena, InitSemantics init, 
     Diagnosis d;
     d.realizable = realizable;
     if (realizable) {
-        diagnose_vacuity(spec, arena, init, d, budget);
+        diagnose_vacuity(spec, arena, init, d, budget, safe_region);
         if (!d.vacuous) d.summary = "Realizable: a controller exists.";
     } else {
-        diagnose_failure(spec, arena, init, d, budget);
+        diagnose_failure(spec, arena, init, d, budget, safe_region);
     }
     return d;
 }

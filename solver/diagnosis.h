@@ -35,7 +35,9 @@ std::optional<bool> cooperatively_satisfiable(const Arena& arena, InitSemantics 
 
 // `realizable` is the verdict solve() gave on the same arena and semantics. Works on that
 // arena alone (no second arena is built). `budget` (if any) bounds its fixpoints.
+// `safe_region`: the arena's safety region (SysFixpoint::safe) when known, so that its
+// fixpoints do not compute it again.
 Diagnosis diagnose(const Gr1Spec& spec, const Arena& arena, InitSemantics init, bool realizable,
-                   const ResourceBudget* budget = nullptr);
+                   const ResourceBudget* budget = nullptr, const Bitset* safe_region = nullptr);
 
 }  // namespace gr1x

@@ -108,7 +108,7 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const Resour
         if (options.progress) options.progress(Progress{"strategy", arena.num_states(), arena.num_edges(), 0});
         result.strategy = build_strategy(arena, fp, init, &budget);
     }
-    if (options.diagnose) result.diagnosis = diagnose(spec, arena, init, result.realizable, &budget);
+    if (options.diagnose) result.diagnosis = diagnose(spec, arena, init, result.realizable, &budget, &fp.safe);
     if (!result.realizable && options.counterstrategy) {
         if (options.progress) options.progress(Progress{"counterstrategy", arena.num_states(), arena.num_edges(), 0});
         const auto counterstrategy_on = [&](const Arena& a) {

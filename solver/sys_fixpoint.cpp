@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include "spec/invariant.h"
+
 namespace gr1x {
 
 namespace {
@@ -35,7 +37,9 @@ public:
         // Start from the safety region nu Z. cox(Z), one linear pass: W lies within it,
         // and a deadlock the environment can force is found before any goal is looked at
         // (a safety game, every goal TRUE, is solved by it and one confirming pass).
-        Bitset z = safe_region();
+        Bitset z = o_.safe_region != nullptr ? *o_.safe_region : safe_region();
+        GR1X_ASSERT(z.size() == n);
+        out.safe = z;
         if (o_.keep_going && !o_.keep_going(z)) {
             out.winning = std::move(z);
             out.complete = false;
@@ -125,7 +129,6 @@ private:
         ++passes_;
         check_limits();
         Bitset x(n, true);
-        uint32_t head = 0;
         uint32_t tail = 0;
         for (uint32_t s = 0; s < n; ++s) {
             if ((s & 0xffff) == 0xffff) check_limits();
@@ -148,13 +151,45 @@ private:
                 }
             }
         }
-        while (head < tail) {
+        // Goal edges into Z are good without X, and edges of J^e_i only through Y: neither
+        // was counted through X.
+        remove_unsupported(x, tail, [&](uint32_t e, uint32_t t) { return (js.test(e) && z.test(t)) || je.test(e); });
+        return x;
+    }
+
+    // nu Z. cox(Z): every edge is good through Z alone, so a move's count is its number of
+    // edges and no edge needs reading before a state leaves.
+    Bitset safe_region() {
+        const uint32_t n = a_.num_states();
+        ++passes_;
+        check_limits();
+        Bitset x(n, true);
+        uint32_t tail = 0;
+        for (uint32_t s = 0; s < n; ++s) {
+            for (uint32_t m = a_.move_begin[s]; m < a_.move_begin[s + 1]; ++m) {
+                count_[m] = a_.edge_begin[m + 1] - a_.edge_begin[m];
+                if (count_[m] == 0 && x.test(s)) {
+                    x.reset(s);
+                    queue_[tail++] = s;
+                }
+            }
+        }
+        remove_unsupported(x, tail, [](uint32_t, uint32_t) { return false; });
+        return x;
+    }
+
+    // Pre: queue_[0, tail) holds the states just removed from x; count_ per move its good
+    // edges into x. Post: every state with a move whose good edges all lead out of x is
+    // removed too. `not_through_x(e, t)`: edge e into t is good whatever x holds (never
+    // counted down).
+    template <class NotThroughX>
+    void remove_unsupported(Bitset& x, uint32_t tail, NotThroughX&& not_through_x) {
+        for (uint32_t head = 0; head < tail;) {
             if ((head & 0xffff) == 0xffff) check_limits();
             const uint32_t t = queue_[head++];
-            const bool t_in_z = z.test(t);
             for (uint32_t k = a_.rev_begin[t]; k < a_.rev_begin[t + 1]; ++k) {
                 const uint32_t e = a_.rev_edge[k];
-                if ((js.test(e) && t_in_z) || je.test(e)) continue;  // not counted through X
+                if (not_through_x(e, t)) continue;
                 const uint32_t m = a_.edge_move[e];
                 if (--count_[m] == 0) {
                     const uint32_t s = a_.move_state[m];
@@ -165,7 +200,6 @@ private:
                 }
             }
         }
-        return x;
     }
 
     /*------------------------------------------------------------------------------------
@@ -224,12 +258,6 @@ private:
             (*cell)[s] = 0;
         }
         queue_[tail++] = s;
-    }
-
-    // nu Z. cox(Z): nu X with every edge good through X alone (no goal, Y empty).
-    Bitset safe_region() {
-        const Bitset none(a_.num_edges());
-        return nu_x(Bitset(a_.num_states(), true), Bitset(a_.num_states()), none, none);
     }
 
     void check_limits() const {

@@ -22,10 +22,14 @@ struct SysFixpointOptions {
     // Checked before the ranks are allocated and during every pass (memory: the arena is
     // held in it; time). None: no limit.
     const ResourceBudget* budget = nullptr;
+    // The arena's safety region nu Z. cox(Z) (SysFixpoint::safe of an earlier solve on the
+    // same arena: it does not depend on the goals), so that it is not computed again.
+    const Bitset* safe_region = nullptr;
 };
 
 struct SysFixpoint {
     Bitset winning;                 // W, or a superset when !complete
+    Bitset safe;                    // the safety region nu Z. cox(Z), exact (W lies within it)
     bool complete = true;           // false when keep_going stopped it
     uint32_t iterations = 0;        // outer (Z) iterations
     uint64_t attractor_passes = 0;  // inner nu X computations, each linear in the arena
