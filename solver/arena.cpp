@@ -153,6 +153,8 @@ public:
         inputs_ = StateTable(StateCodec(variables_at(spec, a_.env_vars)), dense_entries(budget.limits()));
         for (const uint32_t v : states_.numbered())
             (spec.variables[v].player == Player::Env ? env_numbered_ : sys_numbered_).push_back(v);
+        env_fields_ = a_.codec.fields(a_.env_vars);
+        move_key_.assign(a_.codec.words(), 0);
         collapse_unread(spec);
         if (options.stop_at_forced_deadlock) watch_.emplace(*options.stop_at_forced_deadlock);
         const auto env_trans = pieces(spec, Part::EnvTrans);
@@ -172,6 +174,7 @@ public:
         collect_edge_goals(sys_goal_f_, a_.sys_goals);
         slots_.assign(2 * size_t{n_}, 0);
         input_scratch_.assign(a_.env_vars.size(), 0);
+        set_keys();
         const auto poll = [this] { check_limits(); };
         env_moves_.set_poll(poll);
         sys_moves_.set_poll(poll);
@@ -311,6 +314,26 @@ private:
 
     // The successors of one move: (x', y') for each reply y'.
     void add_edges(int32_t* slots, const int32_t* next) {
+        if (keyed_) {
+            // The successors' keys from the move's part and each reply's (MoveProduct::set_key).
+            std::fill(move_key_.begin(), move_key_.end(), 0);
+            if (states_.dense()) {
+                move_key_[0] = states_.number(next, env_numbered_);
+                sys_moves_.for_each_key(move_key_.data(), [&](const uint64_t* key) {
+                    const auto [id, inserted] = states_.insert_number(key[0]);
+                    if (inserted) check_states();
+                    add_edge(id);
+                });
+            } else {
+                StateCodec::pack_fields(env_fields_, next, move_key_.data());
+                sys_moves_.for_each_key(move_key_.data(), [&](const uint64_t* key) {
+                    const auto [id, inserted] = states_.insert_packed(key);
+                    if (inserted) check_states();
+                    add_edge(id);
+                });
+            }
+            return;
+        }
         if (states_.dense()) {
             const uint64_t base = states_.number(next, env_numbered_);
             sys_moves_.for_each(slots, [&] {
@@ -321,6 +344,22 @@ private:
         } else {
             sys_moves_.for_each(slots, [&] { add_edge(intern_state(next)); });
         }
+    }
+
+    // add_edges() may compute the successors' keys without writing the slots when nothing
+    // reads them per edge (no goal on edges, no forced-deadlock watch).
+    void set_keys() {
+        keyed_ = !watch_ && edge_goals_.empty();
+        if (!keyed_) return;
+        std::vector<MoveProduct::KeyTerm> terms;
+        if (states_.dense()) {
+            for (const uint32_t v : sys_numbered_)
+                terms.push_back(MoveProduct::KeyTerm{n_ + v, 0, states_.stride(v), a_.codec.lo(v)});
+        } else {
+            for (const auto& f : a_.codec.fields(a_.sys_vars))
+                terms.push_back(MoveProduct::KeyTerm{n_ + f.var, f.word, uint64_t{1} << f.shift, f.lo});
+        }
+        sys_moves_.set_key(terms, states_.dense() ? 1 : a_.codec.words());
     }
 
     void add_edge(uint32_t target) {
@@ -455,6 +494,9 @@ private:
     StateTable states_;
     StateTable inputs_;
     std::vector<uint32_t> env_numbered_, sys_numbered_;        // states_.numbered() by player
+    std::vector<StateCodec::Field> env_fields_;                // the codec's fields of the environment's variables
+    std::vector<uint64_t> move_key_;                           // add_edges: a move's part of the successors' keys
+    bool keyed_ = false;                                       // set_keys()
     static constexpr uint64_t kMaxChecks = uint64_t{1} << 18;  // lost_states()
     LostStates lost_;
     MoveProduct env_moves_;

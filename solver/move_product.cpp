@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "spec/invariant.h"
+
 namespace gr1x {
 
 namespace {
@@ -74,12 +76,14 @@ bool MoveProduct::solve(int32_t* slots) {
     // The condition first: when it fails, no part needs searching.
     if (has_condition_ && parts_.back().solutions(slots).count == 0) return false;
     const size_t constrained = parts_.size() - (has_condition_ ? 1 : 0);
+    part_solutions_.resize(constrained);
     for (size_t p = 0; p < constrained; ++p) {
         const auto sol = parts_[p].solutions(slots);
         if (sol.count == 0) {
             factors_.clear();
             return false;
         }
+        part_solutions_[p] = sol;
         factors_.push_back(Factor{parts_[p].assign().data(), sol.width, sol.data, sol.count, {}});
     }
     for (size_t f = 0; f < free_.size(); ++f) {
@@ -109,9 +113,90 @@ uint64_t MoveProduct::count() const {
 }
 
 uint64_t MoveProduct::cache_bytes() const {
-    uint64_t b = 0;
+    uint64_t b = key_pool_.bytes();
     for (const auto& p : parts_) b += p.cache_bytes();
+    for (const auto& at : key_at_) b += at.capacity() * 8;
+    for (const auto& k : scratch_keys_) b += k.bytes();
     return b;
+}
+
+void MoveProduct::set_key(const std::vector<KeyTerm>& terms, uint32_t words) {
+    words_ = words;
+    std::vector<const KeyTerm*> by_slot;
+    for (const KeyTerm& t : terms) {
+        if (t.slot >= by_slot.size()) by_slot.resize(size_t{t.slot} + 1, nullptr);
+        by_slot[t.slot] = &t;
+    }
+    const auto term_of = [&](uint32_t slot) {
+        KeyTerm t{slot, 0, 0, 0};
+        if (slot < by_slot.size() && by_slot[slot] != nullptr) t = *by_slot[slot];
+        GR1X_ASSERT(t.mult == 0 || t.word < words);
+        return t;
+    };
+    const size_t constrained = parts_.size() - (has_condition_ ? 1 : 0);
+    part_terms_.assign(constrained, {});
+    for (size_t p = 0; p < constrained; ++p)
+        for (const uint32_t slot : parts_[p].assign()) part_terms_[p].push_back(term_of(slot));
+    free_terms_.clear();
+    for (const uint32_t slot : free_) free_terms_.push_back(term_of(slot));
+    key_at_.assign(constrained, {});
+    key_pool_ = {};
+    scratch_keys_.assign(constrained + free_.size(), {});
+    for (size_t f = 0; f < free_.size(); ++f) {
+        const KeyTerm& t = free_terms_[f];
+        const SlotDomain d = free_domains_[f];
+        auto& keys = scratch_keys_[constrained + f];
+        keys.assign(static_cast<size_t>(int64_t{d.hi} - d.lo + 1) * words, 0);
+        if (t.mult == 0) continue;
+        for (int64_t v = d.lo; v <= d.hi; ++v)
+            keys[static_cast<size_t>(v - d.lo) * words + t.word] = static_cast<uint64_t>(v - t.lo) * t.mult;
+    }
+    acc_.assign((constrained + free_.size() + 1) * size_t{words}, 0);
+}
+
+namespace {
+
+// Appends the keys of `count` rows of `width` values (`terms` per column) to `out`.
+void append_row_keys(const int32_t* data, uint32_t count, const std::vector<MoveProduct::KeyTerm>& terms,
+                     uint32_t words, PodVector<uint64_t>& out) {
+    const size_t width = terms.size();
+    for (uint32_t r = 0; r < count; ++r) {
+        const size_t at = out.size();
+        out.resize(at + words, 0);
+        for (size_t w = 0; w < width; ++w) {
+            const auto& t = terms[w];
+            if (t.mult != 0) out[at + t.word] += static_cast<uint64_t>(int64_t{data[r * width + w]} - t.lo) * t.mult;
+        }
+    }
+}
+
+}  // namespace
+
+void MoveProduct::prepare_keys() {
+    const size_t constrained = part_terms_.size();
+    GR1X_ASSERT(acc_.size() == (factors_.size() + 1) * size_t{words_});
+    // Offsets first: key_pool_ may move while later parts append to it.
+    std::vector<size_t>& offset = key_offset_;
+    offset.assign(factors_.size(), SIZE_MAX);
+    for (size_t k = 0; k < factors_.size(); ++k) {
+        if (k >= constrained) continue;  // set_key() computed them
+        const auto& sol = part_solutions_[k];
+        if (sol.id == 0) {
+            scratch_keys_[k].clear();
+            append_row_keys(sol.data, sol.count, part_terms_[k], words_, scratch_keys_[k]);
+            continue;
+        }
+        auto& at = key_at_[k];
+        if (sol.id >= at.size()) at.resize(size_t{sol.id} + 1, 0);
+        if (at[sol.id] == 0) {
+            at[sol.id] = key_pool_.size() + 1;
+            append_row_keys(sol.data, sol.count, part_terms_[k], words_, key_pool_);
+        }
+        offset[k] = at[sol.id] - 1;
+    }
+    factor_keys_.resize(factors_.size());
+    for (size_t k = 0; k < factors_.size(); ++k)
+        factor_keys_[k] = offset[k] == SIZE_MAX ? scratch_keys_[k].data() : key_pool_.data() + offset[k];
 }
 
 void MoveProduct::set_poll(const std::function<void()>& poll) {

@@ -6,6 +6,7 @@
 // for_each visits it, so that its size costs no memory.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -50,6 +51,32 @@ public:
     }
     // Sets the assigned slots of `slots` to one solution of the last solve() (which succeeded).
     void first(int32_t* slots) const;
+
+    // A key linear in the assigned slots: key[word] += (value - lo) * mult for each term
+    // (a mixed-radix number, or bit fields packed by StateCodec). A slot without a term
+    // adds nothing.
+    struct KeyTerm {
+        uint32_t slot;
+        uint32_t word;
+        uint64_t mult;
+        int32_t lo;
+    };
+    // Sets the key that for_each_key() computes (`words` words).
+    void set_key(const std::vector<KeyTerm>& terms, uint32_t words);
+    // Calls f(key) for each solution of the last solve(), key = `base` plus the solution's
+    // part of the key (set_key), in for_each()'s order; the slots are not written. Each
+    // row's part is computed once per cached solution list.
+    template <class F>
+    void for_each_key(const uint64_t* base, F&& f) {
+        if (!solved_) return;
+        std::copy(base, base + words_, acc_.begin());
+        if (factors_.empty()) {
+            f(acc_.data());
+            return;
+        }
+        prepare_keys();
+        visit_key(0, f);
+    }
     // The number of independent parts (constrained and free), the condition not counted.
     [[nodiscard]] size_t parts() const { return parts_.size() - (has_condition_ ? 1 : 0) + free_.size(); }
     [[nodiscard]] uint64_t cache_bytes() const;
@@ -74,12 +101,57 @@ private:
         }
     }
 
+    // Per factor of the last solve(): its rows' parts of the key (count x words_).
+    void prepare_keys();
+    template <class F>
+    void visit_key(size_t k, F& f) {
+        const uint32_t count = factors_[k].count;
+        const uint64_t* keys = factor_keys_[k];
+        if (words_ == 1) {  // the usual key: one word
+            uint64_t* out = acc_.data() + k + 1;
+            const uint64_t in = out[-1];
+            if (k + 1 == factors_.size()) {
+                for (uint32_t r = 0; r < count; ++r) {
+                    *out = in + keys[r];
+                    f(static_cast<const uint64_t*>(out));
+                }
+            } else {
+                for (uint32_t r = 0; r < count; ++r) {
+                    *out = in + keys[r];
+                    visit_key(k + 1, f);
+                }
+            }
+            return;
+        }
+        const uint64_t* in = acc_.data() + k * words_;
+        uint64_t* out = acc_.data() + (k + 1) * words_;
+        const bool last = k + 1 == factors_.size();
+        for (uint32_t r = 0; r < count; ++r) {
+            for (uint32_t w = 0; w < words_; ++w) out[w] = in[w] + keys[size_t{r} * words_ + w];
+            last ? f(static_cast<const uint64_t*>(out)) : visit_key(k + 1, f);
+        }
+    }
+
     std::vector<MoveEnumerator> parts_;  // one per constrained part, then (last) the condition
     bool has_condition_ = false;
     std::vector<uint32_t> free_;  // slots no conjunct reads
     std::vector<SlotDomain> free_domains_;
     std::vector<Factor> factors_;
     bool solved_ = false;
+    // set_key(): per constrained part, per slot it assigns, its term (mult 0: none); per free
+    // slot its term.
+    uint32_t words_ = 0;
+    std::vector<std::vector<KeyTerm>> part_terms_;
+    std::vector<KeyTerm> free_terms_;
+    // Per constrained part, by cached solution id: the offset of its rows' keys in key_pool_
+    // + 1 (0: not computed).
+    std::vector<std::vector<uint64_t>> key_at_;
+    PodVector<uint64_t> key_pool_;
+    std::vector<PodVector<uint64_t>> scratch_keys_;          // per factor: rows' keys not cached
+    std::vector<const uint64_t*> factor_keys_;               // per factor of the last solve()
+    std::vector<size_t> key_offset_;                         // prepare_keys(): per factor, in key_pool_
+    std::vector<MoveEnumerator::Solutions> part_solutions_;  // per constrained part, of the last solve()
+    std::vector<uint64_t> acc_;                              // (factors + 1) x words_ partial keys
 };
 
 }  // namespace gr1x

@@ -21,16 +21,24 @@ StateCodec::StateCodec(const std::vector<Variable>& vars, const std::vector<bool
         bits_ += w;
     }
     words_ = std::max(1U, (bits_ + 63) / 64);
+    std::vector<uint32_t> all(vars.size());
+    for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+    kept_ = fields(all);
+}
+
+std::vector<StateCodec::Field> StateCodec::fields(const std::vector<uint32_t>& vars) const {
+    std::vector<Field> out;
+    for (const uint32_t v : vars)
+        if (width_.at(v) > 0) out.push_back(Field{v, offset_[v] / 64, offset_[v] % 64, lo_[v]});
+    return out;
 }
 
 void StateCodec::pack(const int32_t* values, uint64_t* out) const {
     std::fill(out, out + words_, 0);
-    for (size_t i = 0; i < offset_.size(); ++i) {
-        if (width_[i] == 0) continue;
-        GR1X_ASSERT(values[i] >= lo_[i] && values[i] <= hi_[i]);
-        const auto u = static_cast<uint64_t>(int64_t{values[i]} - lo_[i]);
-        out[offset_[i] / 64] |= u << (offset_[i] % 64);
-    }
+#ifdef GR1X_ASSERTIONS
+    for (const Field& f : kept_) GR1X_ASSERT(values[f.var] >= lo_[f.var] && values[f.var] <= hi_[f.var]);
+#endif
+    pack_fields(kept_, values, out);
 }
 
 void StateCodec::unpack(const uint64_t* in, int32_t* values) const {

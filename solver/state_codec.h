@@ -28,11 +28,26 @@ public:
     void pack(const int32_t* values, uint64_t* out) const;
     void unpack(const uint64_t* in, int32_t* values) const;
 
+    // Where a kept variable's bits go: pack() is the OR of its fields over a cleared key.
+    struct Field {
+        uint32_t var;
+        uint32_t word;
+        uint32_t shift;
+        int32_t lo;
+    };
+    // The fields of the kept variables among `vars`.
+    [[nodiscard]] std::vector<Field> fields(const std::vector<uint32_t>& vars) const;
+    // ORs the bits of `fields` (values[var] each) into `out`, which is not cleared.
+    static void pack_fields(const std::vector<Field>& fields, const int32_t* values, uint64_t* out) {
+        for (const Field& f : fields) out[f.word] |= static_cast<uint64_t>(int64_t{values[f.var]} - f.lo) << f.shift;
+    }
+
 private:
     std::vector<uint32_t> offset_;
     std::vector<uint32_t> width_;
     std::vector<int32_t> lo_;
     std::vector<int32_t> hi_;
+    std::vector<Field> kept_;  // the fields of every kept variable
     uint32_t bits_ = 0;
     uint32_t words_ = 1;
 };

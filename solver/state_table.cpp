@@ -11,7 +11,7 @@ namespace gr1x {
 void StateTable::Free::operator()(uint32_t* p) const { std::free(p); }
 
 StateTable::StateTable(const StateCodec& codec, uint64_t max_dense)
-    : codec_(codec), hashed_(codec.words()), scratch_(codec.words(), 0) {
+    : codec_(codec), hashed_(codec.words()), scratch_(codec.words(), 0), scratch_values_(codec.num_vars(), 0) {
     uint64_t entries = 1;
     bool small = true;
     for (uint32_t v = 0; v < codec_.num_vars(); ++v) {

@@ -39,10 +39,30 @@ public:
     }
     // The variables that count in number() (width > 0).
     [[nodiscard]] const std::vector<uint32_t>& numbered() const { return numbered_; }
+    [[nodiscard]] const StateCodec& codec() const { return codec_; }
+
+    // The id of the tuple packed as `key` (hashed only), inserted if new; second: inserted.
+    std::pair<uint32_t, bool> insert_packed(const uint64_t* key) {
+        const auto r = hashed_.insert(key);
+        size_ = hashed_.size();
+        return r;
+    }
 
     // The id of `values` (one per codec variable), inserted if new; second: inserted.
     std::pair<uint32_t, bool> insert(const int32_t* values) {
         return dense() ? insert_numbered(number(values, numbered_), values) : insert_hashed(values);
+    }
+    // The stride of variable v in number() (dense only; v numbered).
+    [[nodiscard]] uint64_t stride(uint32_t v) const { return stride_[v]; }
+    // The id of the tuple whose number() is `number` (dense only), inserted if new.
+    std::pair<uint32_t, bool> insert_number(uint64_t number) {
+        if (dense_[number] != 0) return {dense_[number] - 1, false};
+        for (const uint32_t v : numbered_) {
+            const auto size = static_cast<uint64_t>(int64_t{codec_.hi(v)} - codec_.lo(v) + 1);
+            scratch_values_[v] =
+                static_cast<int32_t>(int64_t{lo_[v]} + static_cast<int64_t>(number / stride_[v] % size));
+        }
+        return insert_numbered(number, scratch_values_.data());
     }
     // The same when number(values) is known (dense only).
     std::pair<uint32_t, bool> insert_numbered(uint64_t number, const int32_t* values) {
@@ -58,9 +78,7 @@ public:
 private:
     std::pair<uint32_t, bool> insert_hashed(const int32_t* values) {
         codec_.pack(values, scratch_.data());
-        const auto r = hashed_.insert(scratch_.data());
-        size_ = hashed_.size();
-        return r;
+        return insert_packed(scratch_.data());
     }
 
     struct Free {
@@ -75,6 +93,7 @@ private:
     PodVector<uint64_t> keys_;                 // dense only
     PackedTable hashed_;
     std::vector<uint64_t> scratch_;
+    std::vector<int32_t> scratch_values_;  // insert_number(): the tuple of a number
     uint32_t size_ = 0;
 };
 

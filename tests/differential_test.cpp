@@ -185,6 +185,42 @@ TEST(DifferentialRandom, LostStatePruningKeepsVerdictAndDiagnosis) {
     expect_agreement(300'000, pruning_disagreement, 150);
 }
 
+// The spec with a variable of a hundred million values held at 0 by its owner (env for odd
+// seeds): the same game, but a state space too large for the array of states, so the
+// arena interns its states by hash.
+Gr1Spec with_wide_fixed_variable(const Gr1Spec& spec, bool env) {
+    Gr1Spec wide = spec;
+    const Player p = env ? Player::Env : Player::Sys;
+    const uint32_t w = wide.add_variable(Variable::integer("wide", p, 0, 100'000'000));
+    const Formula now = Formula::equals(VarRef{w, false}, 0);
+    const Formula next = Formula::equals(VarRef{w, true}, 0);
+    wide.part(env ? Part::EnvInit : Part::SysInit).push_back(Conjunct{now, {}});
+    wide.part(env ? Part::EnvTrans : Part::SysTrans).push_back(Conjunct{Formula::implies(now, next), {}});
+    return wide;
+}
+
+// What differs between solve() on the spec with a wide fixed variable and the reference on
+// the spec itself (the verdict, and the exact counts: the same states reached and won); ""
+// when nothing. (The machine checker enumerates the wide domain, so it is not run here.)
+std::string hashed_disagreement(const Gr1Spec& spec, const ReferenceResult& ref, InitSemantics init, bool& applied) {
+    const Gr1Spec wide = with_wide_fixed_variable(spec, ref.counts.reachable % 2 == 1);
+    SolveOptions options;
+    options.init = init;
+    options.exact_counts = true;
+    const SolveResult r = solve(wide, options);
+    applied = true;
+    if (r.realizable != ref.realizable(init)) return "verdict differs from the reference";
+    if (!same_counts(r.counts, ref.counts))
+        return "counts: " + counts_text(r.counts) + "; reference: " + counts_text(ref.counts);
+    SolveOptions verdict;
+    verdict.init = init;
+    if (solve(wide, verdict).realizable != r.realizable) return "the verdict-only solve differs";
+    return {};
+}
+
+// States interned by hash (a domain product beyond the array) give the same game.
+TEST(DifferentialRandom, StatesInternedByHashGiveTheSameGame) { expect_agreement(320'000, hashed_disagreement, 0); }
+
 // What differs between solve() stopping at a forced deadlock and solve() building the
 // whole arena, or with the reference's verdict; "" when nothing. `stopped`: the build
 // stopped early.

@@ -118,6 +118,77 @@ TEST(MoveSearch, RepliesEqualBruteForceOnRandomSpecs) {
     EXPECT_GT(checked, 10000U);
 }
 
+// The keys of MoveProduct::for_each_key are, in for_each's order, the base plus each term of
+// the solution's values: a mixed-radix number in one word, bit fields over two words, and a
+// slot without a term.
+std::vector<std::vector<uint64_t>> expected_keys(MoveProduct& p, const std::vector<MoveProduct::KeyTerm>& terms,
+                                                 uint32_t words, const std::vector<uint64_t>& base,
+                                                 std::vector<int32_t> values) {
+    std::vector<std::vector<uint64_t>> out;
+    p.for_each(values.data(), [&] {
+        std::vector<uint64_t> key = base;
+        for (const auto& t : terms) key[t.word] += static_cast<uint64_t>(int64_t{values[t.slot]} - t.lo) * t.mult;
+        out.push_back(key);
+    });
+    (void)words;
+    return out;
+}
+
+std::vector<std::vector<uint64_t>> keys_of(MoveProduct& p, uint32_t words, const std::vector<uint64_t>& base) {
+    std::vector<std::vector<uint64_t>> out;
+    p.for_each_key(base.data(), [&](const uint64_t* key) { out.emplace_back(key, key + words); });
+    return out;
+}
+
+// Terms for the slots of `assign` but the first: radix (one word, strides) or fields
+// (alternating words, 8-bit fields).
+std::vector<MoveProduct::KeyTerm> key_terms(const std::vector<uint32_t>& assign, const std::vector<SlotDomain>& d,
+                                            bool radix) {
+    std::vector<MoveProduct::KeyTerm> terms;
+    uint64_t stride = 7;
+    for (size_t i = 1; i < assign.size(); ++i) {
+        const uint32_t s = assign[i];
+        if (radix) {
+            terms.push_back({s, 0, stride, d[s].lo});
+            stride *= static_cast<uint64_t>(int64_t{d[s].hi} - d[s].lo + 1);
+        } else {
+            terms.push_back({s, static_cast<uint32_t>(i % 2), uint64_t{1} << (8 * (i / 2) % 64), d[s].lo});
+        }
+    }
+    return terms;
+}
+
+TEST(MoveSearch, KeysAreTheSolutionsTermsInVisitOrder) {
+    uint64_t checked = 0;
+    for (uint64_t seed = 1; seed <= 200; ++seed) {
+        const Gr1Spec spec = test::random_spec(seed);
+        const auto n = static_cast<uint32_t>(spec.variables.size());
+        const auto d = slot_domains(spec);
+        std::vector<uint32_t> assign, known;
+        for (uint32_t v = 0; v < n; ++v) {
+            known.push_back(v);
+            (spec.variables[v].player == Player::Sys ? assign : known).push_back(n + v);
+        }
+        for (const bool radix : {true, false}) {
+            const uint32_t words = radix ? 1 : 2;
+            const auto terms = key_terms(assign, d, radix);
+            MoveProduct product(assign, compiled(spec, Part::SysTrans), d);
+            product.set_key(terms, words);
+            const std::vector<uint64_t> base = radix ? std::vector<uint64_t>{3} : std::vector<uint64_t>{5, 1ULL << 63};
+            std::vector<int32_t> values(2 * size_t{n}, 0);
+            for_all(known, d, values, 0, [&] {
+                std::vector<int32_t> scratch = values;
+                if (!product.solve(scratch.data())) return;
+                const auto got = keys_of(product, words, base);
+                EXPECT_EQ(got, expected_keys(product, terms, words, base, scratch)) << "seed " << seed;
+                EXPECT_EQ(got.size(), product.count());
+                ++checked;
+            });
+        }
+    }
+    EXPECT_GT(checked, 5000U);
+}
+
 // Parts: conjuncts over disjoint slots are searched apart, unread slots are free.
 TEST(MoveSearch, AProductSplitsIndependentPartsAndFreeSlots) {
     const Gr1Spec spec = slugs::parse_structuredslugs(
@@ -174,6 +245,17 @@ TEST(MoveSearch, ACacheThatNeverHitsSwitchesOffAndStaysCorrect) {
     EXPECT_LT(cached, 70'000U);  // and not after
     values[2] = 5;
     EXPECT_EQ(one.solutions(values.data()).id, 0U);
+    // The same through a product's keys, whose rows' keys are cached by solution id.
+    MoveProduct p({3}, compiled(spec, Part::SysTrans), slot_domains(spec));
+    p.set_key({{3, 0, 10, 0}}, 1);
+    const uint64_t base = 1;
+    for (int32_t k = 0; k < 70'000; ++k) {
+        values[2] = k;
+        ASSERT_TRUE(p.solve(values.data()));
+        std::vector<uint64_t> keys;
+        p.for_each_key(&base, [&](const uint64_t* key) { keys.push_back(*key); });
+        ASSERT_EQ(keys, std::vector<uint64_t>{1 + 10 * static_cast<uint64_t>(k)}) << k;
+    }
 }
 
 // A search stops when its poll throws: a long enumeration can be interrupted inside.
