@@ -9,13 +9,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <random>
+#include <regex>
 
 #include "spec/ltlmop/convex_partition.h"
 #include "spec/ltlmop/decomposition.h"
 #include "spec/ltlmop/locative_areas.h"
+#include "spec/ltlmop/ltlmop_reader.h"
 #include "spec/ltlmop/python_dict_order.h"
+#include "spec/ltlmop/spec_file.h"
+#include "tests/support/paths.h"
 #include "tests/support/reference_decomposition.h"
 
 namespace gr1x::ltlmop {
@@ -348,6 +354,63 @@ TEST(ConvexPartition, EveryPartIsConvexAndTheyTileTheShape) {
     }
     EXPECT_NEAR(sum, shape_area(comb), 1e-9);
     EXPECT_GE(parts.size(), 4u) << "four teeth: every notch needs a cut";
+}
+
+// The free-space piece counts of docs/LTLMOP_DIVERGENCES.md, where they differ from the
+// spec's RegionMapping: `| spec | others in RegionMapping | gr1x |`.
+std::map<std::string, size_t> documented_free_space_counts() {
+    std::map<std::string, size_t> out;
+    std::ifstream in(test::source_path("docs/LTLMOP_DIVERGENCES.md"));
+    const std::regex row(R"(^\| ([^ |]+\.spec) \| (\d+) \| (\d+) \|)");
+    std::string line;
+    std::smatch m;
+    while (std::getline(in, line))
+        if (std::regex_search(line, m, row)) out[m[1]] = std::stoul(m[3]);
+    return out;
+}
+
+TEST(Decomposition, TheSharedMapsFallIntoThePiecesLtlmopRecorded) {
+    // Known answers: the RegionMapping that LTLMoP wrote into each spec when it decomposed the
+    // map (the pieces of every region and of free space), but for the free space of the maps
+    // the divergences document lists (MP5's fallback cuts those differently).
+    GR1X_REQUIRE_SHARED();
+    const std::map<std::string, size_t> documented = documented_free_space_counts();
+    ASSERT_EQ(documented.size(), 5u);
+    size_t specs = 0;
+    size_t counts = 0;
+    size_t documented_seen = 0;
+    for (const char* folder : {"corpora/ltlmop-examples", "examples"})
+        for (const auto& e : std::filesystem::recursive_directory_iterator(test::shared_path(folder))) {
+            if (e.path().extension() != ".spec") continue;
+            const std::string path = e.path().string();
+            const SpecFile file = parse_spec_file(test::read_text(path), path);
+            if (!file.has_region_mapping || !file.options.decompose) continue;
+            if (test::read_text(path).find("parser: slurp") != std::string::npos) continue;
+            SCOPED_TRACE(path);
+            const Gr1Spec spec = read_ltlmop(path);
+            ASSERT_TRUE(spec.workspace);
+            const Workspace& ws = *spec.workspace;
+            ++specs;
+            std::string relative = std::filesystem::relative(e.path(), test::shared_path(folder)).string();
+            const auto doc = documented.find(relative);
+            documented_seen += doc != documented.end();
+            for (const MappingEntry& m : file.region_mapping) {
+                if (m.region.find('$') != std::string::npos) continue;  // a locative area: LTLMoP's own name
+                size_t have = 0;
+                if (m.region == "others") {
+                    for (const Piece& p : ws.pieces) have += p.regions.empty();
+                    EXPECT_EQ(have, doc == documented.end() ? m.pieces.size() : doc->second) << "free space";
+                } else {
+                    const int32_t r = ws.find_region(m.region);
+                    ASSERT_GE(r, 0) << m.region;
+                    EXPECT_EQ(ws.regions[static_cast<size_t>(r)].pieces.size(), m.pieces.size()) << m.region;
+                }
+                ++counts;
+            }
+        }
+    EXPECT_GE(specs, 25u);
+    EXPECT_GE(counts, 150u);
+    EXPECT_EQ(documented_seen, documented.size());
 }
 
 TEST(PythonDictOrder, ReproducesTheOrderOfAMapLtlmopDecomposed) {

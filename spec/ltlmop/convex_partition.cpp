@@ -56,6 +56,7 @@ bool cross_properly(const V2& a, const V2& b, const V2& c, const V2& d) {
 class Mp5 {
 public:
     explicit Mp5(const Shape& s) : p_(s.outer), holes_(s.holes) {
+        for (const Ring& h : holes_) hole_areas_.push_back(PolygonSet::of(h));
         if (orientation(p_) > 0) std::reverse(p_.begin(), p_.end());
         p_ = without_spikes(std::move(p_));
     }
@@ -125,20 +126,22 @@ private:
         return r;
     }
 
-    // The index of a hole that lies wholly inside `poly`.
+    // The index of a hole that lies wholly inside `poly` (inside or on it, which may not be
+    // convex: it may be the remaining polygon P, whose area is then made once).
     std::optional<size_t> covered_hole(const Ring& poly, int s) const {
+        const bool convex = is_convex(poly);
+        std::optional<PolygonSet> area;
+        const auto inside = [&](const V2& v) {
+            if (convex) return locate(poly, s, v) >= 0;
+            if (!area) area = PolygonSet::of(poly);
+            return area->covers(v);
+        };
         for (size_t h = 0; h < holes_.size(); ++h) {
             bool all = true;
-            for (const V2& v : holes_[h]) all = all && inside_ring(poly, s, v);
+            for (const V2& v : holes_[h]) all = all && inside(v);
             if (all) return h;
         }
         return std::nullopt;
-    }
-
-    // `v` inside or on a ring that may not be convex (the remaining polygon P).
-    static bool inside_ring(const Ring& poly, int s, const V2& v) {
-        if (is_convex(poly)) return locate(poly, s, v) >= 0;
-        return PolygonSet::of(poly).covers(v);
     }
 
     // Grows the candidate along the boundary while it stays convex and no other vertex of P
@@ -177,8 +180,7 @@ private:
     [[nodiscard]] bool overlaps_hole(const std::vector<size_t>& cand) const {
         if (holes_.empty()) return false;
         const PolygonSet c = PolygonSet::of(ring_of(cand));
-        for (const Ring& h : holes_) {
-            const PolygonSet hole = PolygonSet::of(h);
+        for (const PolygonSet& hole : hole_areas_) {
             const double overlap = (c & hole).area();
             if (overlap > 1e-9 && overlap < hole.area() * (1 - 1e-9)) return true;
         }
@@ -235,6 +237,7 @@ private:
     void merge_hole(size_t b, size_t h, size_t v) {
         const Ring hole = holes_[h];
         holes_.erase(holes_.begin() + static_cast<std::ptrdiff_t>(h));
+        hole_areas_.erase(hole_areas_.begin() + static_cast<std::ptrdiff_t>(h));
         Ring seq(hole.begin() + static_cast<std::ptrdiff_t>(v), hole.end());
         seq.insert(seq.end(), hole.begin(), hole.begin() + static_cast<std::ptrdiff_t>(v) + 1);
         if (orientation(hole) == orientation_) std::reverse(seq.begin(), seq.end());
@@ -285,14 +288,21 @@ private:
 
     Ring p_;
     std::vector<Ring> holes_;
+    std::vector<PolygonSet> hole_areas_;  // PolygonSet::of(holes_[h]), made once
     int orientation_ = -1;
     std::set<size_t> notches_;
     V2 start_{0, 0};
     int stuck_ = 0;  // turns without a polygon found
 };
 
-// Merges parts two at a time while the union of a pair is one convex polygon.
+// Merges parts two at a time while the union of a pair is one convex polygon. A pair found
+// not to merge is not tried again until one of its parts has changed (each part has an id,
+// renewed when it grows).
 std::vector<Ring> merge_convex(std::vector<PolygonSet> parts) {
+    std::vector<size_t> id(parts.size());
+    for (size_t k = 0; k < id.size(); ++k) id[k] = k;
+    size_t next_id = parts.size();
+    std::set<std::pair<size_t, size_t>> failed;
     const auto touch = [](const PolygonSet& a, const PolygonSet& b) {
         const Eigen::AlignedBox2d x = a.bounds();
         const Eigen::AlignedBox2d y = b.bounds();
@@ -303,12 +313,17 @@ std::vector<Ring> merge_convex(std::vector<PolygonSet> parts) {
         merged = false;
         for (size_t i = 0; i < parts.size(); ++i)
             for (size_t j = i + 1; j < parts.size(); ++j) {
-                if (!touch(parts[i], parts[j])) continue;
+                if (!touch(parts[i], parts[j]) || failed.count({id[i], id[j]}) != 0) continue;
                 const PolygonSet u = parts[i] | parts[j];
-                if (u.shapes().size() != 1 || !u.shapes()[0].holes.empty()) continue;
-                if (u.convex_hull().area() > u.area() * (1 + 1e-9) + 1e-9) continue;
+                if (u.shapes().size() != 1 || !u.shapes()[0].holes.empty() ||
+                    u.convex_hull().area() > u.area() * (1 + 1e-9) + 1e-9) {
+                    failed.emplace(id[i], id[j]);
+                    continue;
+                }
                 parts[i] = u;
+                id[i] = next_id++;
                 parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(j));
+                id.erase(id.begin() + static_cast<std::ptrdiff_t>(j));
                 --j;
                 merged = true;
             }

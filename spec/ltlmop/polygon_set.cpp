@@ -22,6 +22,7 @@ constexpr double kNoise = 1e-9;
 
 BRing to_boost(const Ring& ring) {
     BRing out;
+    out.reserve(ring.size() + 1);
     for (const auto& p : ring) out.emplace_back(p.x(), p.y());
     if (!ring.empty()) out.emplace_back(ring.front().x(), ring.front().y());
     return out;
@@ -29,6 +30,7 @@ BRing to_boost(const Ring& ring) {
 
 Ring from_boost(const BRing& ring) {
     Ring out;
+    out.reserve(ring.size());
     for (const auto& p : ring) out.emplace_back(p.x(), p.y());
     if (out.size() > 1 && out.front() == out.back()) out.pop_back();
     return out;
@@ -36,11 +38,12 @@ Ring from_boost(const BRing& ring) {
 
 BMulti to_boost(const std::vector<Shape>& shapes) {
     BMulti out;
+    out.reserve(shapes.size());
     for (const Shape& s : shapes) {
-        BPolygon p;
+        BPolygon& p = out.emplace_back();
         p.outer() = to_boost(s.outer);
+        p.inners().reserve(s.holes.size());
         for (const Ring& h : s.holes) p.inners().push_back(to_boost(h));
-        out.push_back(std::move(p));
     }
     return out;
 }

@@ -150,7 +150,10 @@ SourcePos data_position(const Header& h, const std::vector<size_t>& starts, cons
 
 std::vector<RegionShape> read_json_regions(const Header& h, const std::string& path) {
     std::string text;
-    for (const auto& d : h.data) text += d.text + "\n";
+    size_t size = 0;
+    for (const auto& d : h.data) size += d.text.size() + 1;
+    text.reserve(size);
+    for (const auto& d : h.data) text.append(d.text).push_back('\n');
     const std::vector<size_t> starts = line_starts(h);
     const auto at = [&](size_t offset) { return data_position(h, starts, path, offset); };
     const json doc =

@@ -57,17 +57,18 @@ public:
     explicit Reader(const std::string& path) { file_.path = path; }
 
     void line(std::string_view text, uint32_t number) {
-        if (auto title = section_title(trim(text))) return start_section(*title, number);
-        if (auto name = header_name(text)) return start_header(*name, number);
         const std::string_view data = trim(text);
+        if (auto title = section_title(data)) return start_section(*title, number);
+        if (auto name = header_name(text)) return start_header(*name, number);
         const bool in_spec = header_ != nullptr && header_->name == "Spec";
         if (!in_spec && (data.empty() || data.front() == '#')) return;
         if (header_ == nullptr)
             throw SourceError(SourcePos{file_.path, number, 1},
                               "text before the first header: '" + printable(data) + "'",
                               "LTLMoP files consist of header lines such as 'Sensors:' followed by their data lines");
-        const size_t indent = text.find_first_not_of(" \t\f\v");
-        header_->data.push_back({std::string(data), number, static_cast<uint32_t>(data.empty() ? 0 : indent)});
+        // The leading whitespace trim removed (a line holds no '\n' or '\r').
+        const auto indent = static_cast<uint32_t>(data.empty() ? 0 : data.data() - text.data());
+        header_->data.push_back({std::string(data), number, indent});
     }
 
     SectionFile finish() {
