@@ -297,7 +297,8 @@ private:
 
 // Merges parts two at a time while the union of a pair is one convex polygon. A pair found
 // not to merge is not tried again until one of its parts has changed (each part has an id,
-// renewed when it grows).
+// renewed when it grows). Pre: the parts are convex and their interiors disjoint (the slabs
+// of one shape).
 std::vector<Ring> merge_convex(std::vector<PolygonSet> parts) {
     std::vector<size_t> id(parts.size());
     for (size_t k = 0; k < id.size(); ++k) id[k] = k;
@@ -309,11 +310,24 @@ std::vector<Ring> merge_convex(std::vector<PolygonSet> parts) {
         const V2 pad(1e-9 * (1 + x.sizes().norm()), 1e-9 * (1 + x.sizes().norm()));
         return Eigen::AlignedBox2d(x.min() - pad, x.max() + pad).intersects(y);
     };
+    // The union of a and b (interiors disjoint) is their vertices' convex hull when it is convex:
+    // a hull larger than the two parts by far more than the tolerance below (1e-6 against
+    // 1e-9) rejects the pair without computing the union.
+    const auto far_from_convex = [](const PolygonSet& a, const PolygonSet& b) {
+        std::vector<V2> points;
+        for (const PolygonSet* p : {&a, &b})
+            for (const Shape& sh : p->shapes()) points.insert(points.end(), sh.outer.begin(), sh.outer.end());
+        return PolygonSet::hull_of(points).area() > (a.area() + b.area()) * (1 + 1e-6) + 1e-6;
+    };
     for (bool merged = true; merged;) {
         merged = false;
         for (size_t i = 0; i < parts.size(); ++i)
             for (size_t j = i + 1; j < parts.size(); ++j) {
                 if (!touch(parts[i], parts[j]) || failed.count({id[i], id[j]}) != 0) continue;
+                if (far_from_convex(parts[i], parts[j])) {
+                    failed.emplace(id[i], id[j]);
+                    continue;
+                }
                 const PolygonSet u = parts[i] | parts[j];
                 if (u.shapes().size() != 1 || !u.shapes()[0].holes.empty() ||
                     u.convex_hull().area() > u.area() * (1 + 1e-9) + 1e-9) {
