@@ -172,9 +172,11 @@ void append_row_keys(const int32_t* data, uint32_t count, const std::vector<Move
 
 }  // namespace
 
-void MoveProduct::prepare_keys() {
+void MoveProduct::prepare_keys(const uint64_t* base) {
     const size_t constrained = part_terms_.size();
     GR1X_ASSERT(acc_.size() == (factors_.size() + 1) * size_t{words_});
+    std::copy(base, base + words_, acc_.begin());
+    visited_.clear();
     // Offsets first: key_pool_ may move while later parts append to it.
     std::vector<size_t>& offset = key_offset_;
     offset.assign(factors_.size(), SIZE_MAX);
@@ -195,8 +197,14 @@ void MoveProduct::prepare_keys() {
         offset[k] = at[sol.id] - 1;
     }
     factor_keys_.resize(factors_.size());
-    for (size_t k = 0; k < factors_.size(); ++k)
+    for (size_t k = 0; k < factors_.size(); ++k) {
         factor_keys_[k] = offset[k] == SIZE_MAX ? scratch_keys_[k].data() : key_pool_.data() + offset[k];
+        if (factors_[k].count != 1) {
+            visited_.push_back(static_cast<uint32_t>(k));
+            continue;
+        }
+        for (uint32_t w = 0; w < words_; ++w) acc_[w] += factor_keys_[k][w];
+    }
 }
 
 void MoveProduct::set_poll(const std::function<void()>& poll) {

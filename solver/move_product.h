@@ -69,12 +69,11 @@ public:
     template <class F>
     void for_each_key(const uint64_t* base, F&& f) {
         if (!solved_) return;
-        std::copy(base, base + words_, acc_.begin());
-        if (factors_.empty()) {
-            f(acc_.data());
+        prepare_keys(base);
+        if (visited_.empty()) {
+            f(static_cast<const uint64_t*>(acc_.data()));
             return;
         }
-        prepare_keys();
         visit_key(0, f);
     }
     // The number of independent parts (constrained and free), the condition not counted.
@@ -101,16 +100,19 @@ private:
         }
     }
 
-    // Per factor of the last solve(): its rows' parts of the key (count x words_).
-    void prepare_keys();
+    // Per factor of the last solve(): its rows' parts of the key (count x words_); the
+    // factors of one row added to `base` in acc_, the others listed in visited_.
+    void prepare_keys(const uint64_t* base);
+    // Level k of the product over visited_.
     template <class F>
     void visit_key(size_t k, F& f) {
-        const uint32_t count = factors_[k].count;
-        const uint64_t* keys = factor_keys_[k];
+        const uint32_t count = factors_[visited_[k]].count;
+        const uint64_t* keys = factor_keys_[visited_[k]];
+        const bool last = k + 1 == visited_.size();
         if (words_ == 1) {  // the usual key: one word
             uint64_t* out = acc_.data() + k + 1;
             const uint64_t in = out[-1];
-            if (k + 1 == factors_.size()) {
+            if (last) {
                 for (uint32_t r = 0; r < count; ++r) {
                     *out = in + keys[r];
                     f(static_cast<const uint64_t*>(out));
@@ -125,7 +127,6 @@ private:
         }
         const uint64_t* in = acc_.data() + k * words_;
         uint64_t* out = acc_.data() + (k + 1) * words_;
-        const bool last = k + 1 == factors_.size();
         for (uint32_t r = 0; r < count; ++r) {
             for (uint32_t w = 0; w < words_; ++w) out[w] = in[w] + keys[size_t{r} * words_ + w];
             last ? f(static_cast<const uint64_t*>(out)) : visit_key(k + 1, f);
@@ -149,6 +150,7 @@ private:
     PodVector<uint64_t> key_pool_;
     std::vector<PodVector<uint64_t>> scratch_keys_;          // per factor: rows' keys not cached
     std::vector<const uint64_t*> factor_keys_;               // per factor of the last solve()
+    std::vector<uint32_t> visited_;                          // the factors of more than one row
     std::vector<size_t> key_offset_;                         // prepare_keys(): per factor, in key_pool_
     std::vector<MoveEnumerator::Solutions> part_solutions_;  // per constrained part, of the last solve()
     std::vector<uint64_t> acc_;                              // (factors + 1) x words_ partial keys
