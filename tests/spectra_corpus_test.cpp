@@ -59,7 +59,11 @@ struct Divergence {
     const char* evidence;  // why the label is not the game's verdict
 };
 constexpr Divergence kDivergences[] = {
-    {"", false, ""},  // placeholder so that the array is never empty
+    {"SYNTECH17/group1/realizable/Elevator_cmp_Elevator_54.spectra", false,
+     "the monitor currentFloor (Int(0..3)) must equal 0, 1, 2 or 3 exactly when aboveTheGround is 0, 5, 10 or 15, so "
+     "no value fits between floors and the lift cannot leave floor 0 (a monitor's clauses are the system's, as in "
+     "Spectra's MonitorTranslator); then ifCallsFromFloor1GoTo1 fails. Without that monitor the file is "
+     "realizable. slugs on the export: unrealizable"},
 };
 
 struct Row {
