@@ -33,6 +33,18 @@ std::vector<CompiledFormula> compiled(const Gr1Spec& spec, Part p) {
     return out;
 }
 
+// The system's next slots (assigned by a reply) and the others (known: the state and the
+// environment's next values).
+std::pair<std::vector<uint32_t>, std::vector<uint32_t>> reply_slots(const Gr1Spec& spec) {
+    const auto n = static_cast<uint32_t>(spec.variables.size());
+    std::vector<uint32_t> assign, known;
+    for (uint32_t v = 0; v < n; ++v) {
+        known.push_back(v);
+        (spec.variables[v].player == Player::Sys ? assign : known).push_back(n + v);
+    }
+    return {assign, known};
+}
+
 // Calls f() for every assignment of `slots` within their domains.
 template <class F>
 void for_all(const std::vector<uint32_t>& slots, const std::vector<SlotDomain>& d, std::vector<int32_t>& values,
@@ -89,11 +101,7 @@ TEST(MoveSearch, RepliesEqualBruteForceOnRandomSpecs) {
         const Gr1Spec spec = test::random_spec(seed);
         const auto n = static_cast<uint32_t>(spec.variables.size());
         const auto d = slot_domains(spec);
-        std::vector<uint32_t> assign, known;
-        for (uint32_t v = 0; v < n; ++v) {
-            known.push_back(v);
-            (spec.variables[v].player == Player::Sys ? assign : known).push_back(n + v);
-        }
+        const auto [assign, known] = reply_slots(spec);
         const auto conjuncts = compiled(spec, Part::SysTrans);
         MoveEnumerator one(assign, conjuncts, d);
         MoveProduct product(assign, conjuncts, d);
@@ -164,11 +172,7 @@ TEST(MoveSearch, KeysAreTheSolutionsTermsInVisitOrder) {
         const Gr1Spec spec = test::random_spec(seed);
         const auto n = static_cast<uint32_t>(spec.variables.size());
         const auto d = slot_domains(spec);
-        std::vector<uint32_t> assign, known;
-        for (uint32_t v = 0; v < n; ++v) {
-            known.push_back(v);
-            (spec.variables[v].player == Player::Sys ? assign : known).push_back(n + v);
-        }
+        const auto [assign, known] = reply_slots(spec);
         for (const bool radix : {true, false}) {
             const uint32_t words = radix ? 1 : 2;
             const auto terms = key_terms(assign, d, radix);
