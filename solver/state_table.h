@@ -39,7 +39,6 @@ public:
     }
     // The variables that count in number() (width > 0).
     [[nodiscard]] const std::vector<uint32_t>& numbered() const { return numbered_; }
-    [[nodiscard]] const StateCodec& codec() const { return codec_; }
 
     // The id of the tuple packed as `key` (hashed only), inserted if new; second: inserted.
     std::pair<uint32_t, bool> insert_packed(const uint64_t* key) {
