@@ -347,7 +347,8 @@ private:
     }
 
     // add_edges() may compute the successors' keys without writing the slots when nothing
-    // reads them per edge (no goal on edges, no forced-deadlock watch).
+    // reads them per edge (no goal on edges, no forced-deadlock watch) and no free reply
+    // slot is too wide for its keys to be listed.
     void set_keys() {
         keyed_ = !watch_ && edge_goals_.empty();
         if (!keyed_) return;
@@ -359,7 +360,7 @@ private:
             for (const auto& f : a_.codec.fields(a_.sys_vars))
                 terms.push_back(MoveProduct::KeyTerm{n_ + f.var, f.word, uint64_t{1} << f.shift, f.lo});
         }
-        sys_moves_.set_key(terms, states_.dense() ? 1 : a_.codec.words());
+        keyed_ = sys_moves_.set_key(terms, states_.dense() ? 1 : a_.codec.words());
     }
 
     void add_edge(uint32_t target) {

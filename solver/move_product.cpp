@@ -120,7 +120,10 @@ uint64_t MoveProduct::cache_bytes() const {
     return b;
 }
 
-void MoveProduct::set_key(const std::vector<KeyTerm>& terms, uint32_t words) {
+bool MoveProduct::set_key(const std::vector<KeyTerm>& terms, uint32_t words) {
+    GR1X_ASSERT(words > 0);
+    for (const SlotDomain d : free_domains_)
+        if (static_cast<uint64_t>(int64_t{d.hi} - d.lo + 1) > kMaxFreeValues) return false;
     words_ = words;
     std::vector<const KeyTerm*> by_slot;
     for (const KeyTerm& t : terms) {
@@ -152,6 +155,7 @@ void MoveProduct::set_key(const std::vector<KeyTerm>& terms, uint32_t words) {
             keys[static_cast<size_t>(v - d.lo) * words + t.word] = static_cast<uint64_t>(v - t.lo) * t.mult;
     }
     acc_.assign((constrained + free_.size() + 1) * size_t{words}, 0);
+    return true;
 }
 
 namespace {
@@ -174,7 +178,7 @@ void append_row_keys(const int32_t* data, uint32_t count, const std::vector<Move
 
 void MoveProduct::prepare_keys(const uint64_t* base) {
     const size_t constrained = part_terms_.size();
-    GR1X_ASSERT(acc_.size() == (factors_.size() + 1) * size_t{words_});
+    GR1X_ASSERT(words_ > 0 && acc_.size() == (factors_.size() + 1) * size_t{words_});
     std::copy(base, base + words_, acc_.begin());
     visited_.clear();
     // Offsets first: key_pool_ may move while later parts append to it.

@@ -61,11 +61,13 @@ public:
         uint64_t mult;
         int32_t lo;
     };
-    // Sets the key that for_each_key() computes (`words` words).
-    void set_key(const std::vector<KeyTerm>& terms, uint32_t words);
+    // Sets the key that for_each_key() computes (`words` words, at least 1). False, and no
+    // key, when a free slot has more than kMaxFreeValues values (its keys would be listed).
+    bool set_key(const std::vector<KeyTerm>& terms, uint32_t words);
+    static constexpr uint64_t kMaxFreeValues = uint64_t{1} << 16;
     // Calls f(key) for each solution of the last solve(), key = `base` plus the solution's
     // part of the key (set_key), in for_each()'s order; the slots are not written. Each
-    // row's part is computed once per cached solution list.
+    // row's part is computed once per cached solution list. Pre: set_key() returned true.
     template <class F>
     void for_each_key(const uint64_t* base, F&& f) {
         if (!solved_) return;

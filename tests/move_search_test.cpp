@@ -228,6 +228,11 @@ TEST(MoveSearch, DomainsThatEndAtInt32MaxAreEnumeratedWithoutOverflow) {
     EXPECT_EQ(one.solutions(values.data()).count, 4U);
     MoveProduct free_slots(assign, {}, d);
     EXPECT_EQ(visited(free_slots, assign, values).size(), 4U);
+    // Two values each: keys can be listed. A free slot of 2^31 values: no keys.
+    EXPECT_TRUE(free_slots.set_key({{4, 0, 1, 2147483646}, {5, 0, 2, 2147483646}}, 1));
+    const Gr1Spec wide = slugs::parse_structuredslugs("[INPUT]\ne\n[OUTPUT]\nx:0...2147483646\n", "w.structuredslugs");
+    MoveProduct wide_free({3}, {}, slot_domains(wide));
+    EXPECT_FALSE(wide_free.set_key({{3, 0, 1, 0}}, 1));
 }
 
 // Projections that never repeat: after 2^16 look-ups without hits the cache switches itself
