@@ -166,6 +166,7 @@ private:
         Bitset x(n, true);
         uint32_t tail = 0;
         for (uint32_t s = 0; s < n; ++s) {
+            if ((s & 0xffff) == 0xffff) check_limits();
             for (uint32_t m = a_.move_begin[s]; m < a_.move_begin[s + 1]; ++m) {
                 count_[m] = a_.edge_begin[m + 1] - a_.edge_begin[m];
                 if (count_[m] == 0 && x.test(s)) {
