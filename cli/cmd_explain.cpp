@@ -39,7 +39,9 @@ RunStats explain_stats(const Explanation& e, double parse_seconds, double explai
         explained_seconds - parse_seconds - v.arena_seconds - v.fixpoint_seconds - v.extraction_seconds;
     const ExplainStats& x = e.stats;
     std::ostringstream detail;
-    detail << std::fixed << std::setprecision(3) << "SAT core " << x.core_seconds << " s (" << with_commas(e.sat_calls)
+    detail << std::fixed << std::setprecision(3) << "critical guarantees " << x.critical_seconds << " s ("
+           << with_commas(x.critical_guarantees) << " proved on the spec's arena, " << with_commas(x.critical_answers)
+           << " checks answered by them), SAT core " << x.core_seconds << " s (" << with_commas(e.sat_calls)
            << " SAT calls, " << with_commas(x.clauses) << " clauses, the largest query " << with_commas(x.largest_query)
            << "), checks " << x.check_seconds << " s ("
            << e.verify_checks + (e.minimal ? e.minimal->realizability_checks : 0) << " realizability checks, "

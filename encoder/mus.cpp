@@ -40,6 +40,7 @@ public:
         for (const Lit l : options.assumptions)
             if (static_cast<uint32_t>(var_of(l)) <= cnf.num_vars()) fixed_[static_cast<size_t>(var_of(l))] = 1;
         for (const GroupId g : options.groups ? *options.groups : cnf.all_groups()) in_work_.at(g) = 1;
+        for (const GroupId g : options.necessary) critical_.at(g) = 1;
         if (options.model_rotation) index_clauses();
         charge_tables();
     }

@@ -36,6 +36,9 @@ struct MusOptions {
     std::optional<std::vector<GroupId>> groups;  // the groups to start from (default: all)
     std::vector<GroupId> order;  // tried first, in this order, each a level of its own; the rest by origin
     std::vector<Lit> cases;      // every model sets one of these (see above); empty: one query
+    // Groups the caller knows to be in every unsatisfiable subset of the starting groups
+    // (e.g. guarantees proved critical): never tried for removal, so no SAT call each.
+    std::vector<GroupId> necessary;
     bool model_rotation = true;
     uint64_t max_sat_calls = 0;  // 0: no limit; when reached the answer is a core, not minimal
 };

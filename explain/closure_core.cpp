@@ -13,6 +13,7 @@
 #include "explain/query_dump.h"
 #include "graph/preventing_cycles.h"
 #include "graph/strategy_graph.h"
+#include "solver/state_replies.h"
 
 namespace gr1x {
 
@@ -93,31 +94,89 @@ bool lost_at_once(const std::vector<std::optional<Formula>>& closures, const Val
     return std::any_of(closures.begin(), closures.end(), [&](const auto& f) { return f && !holds(*f, v, v); });
 }
 
-// Does the labelled arena, keeping the core `k` (the safeties `core`), let the robot answer
-// only as the counterstrategy does at the closed nodes, and (with an initial input) start
-// only where it does? The same question as the closure query, answered by the solver's own
-// arena: replies and starts that the counterstrategy omits as lost count as answered.
-bool answers_on_arena(const Gr1Spec& spec, const LabelledArena& arena, const KeptConjuncts& k,
-                      const std::vector<uint32_t>& core, const Counterstrategy& cs,
-                      const encoder::ClosureQuery& query) {
+// Does the core's spec (`replies`: the safeties `core`) let the robot answer only as the
+// counterstrategy does at the closed nodes, and (with an initial input) start only where
+// it does? The same question as the closure query, answered by enumerating the replies the
+// core allows at those states: replies and starts that the counterstrategy omits as lost
+// count as answered.
+// `unread`: variables whose value nothing in the core's game reads (no transition reads
+// their current value, no goal any value): states that differ only there are alike, so
+// replies and starts are compared without them.
+bool answers_at_nodes(const Gr1Spec& spec, StateReplies& replies_of, const std::vector<uint32_t>& core,
+                      const Counterstrategy& cs, const encoder::ClosureQuery& query,
+                      const std::vector<uint32_t>& unread = {}) {
     const auto closures = kept_closures(spec, cs, core);
+    const auto alike = [&](Valuation v) {
+        for (const uint32_t u : unread) v[u] = 0;
+        return v;
+    };
     std::set<std::pair<Valuation, Valuation>> seen;
     for (const uint32_t q : query.nodes) {
         const CounterNode& node = cs.nodes[q];
-        if (!seen.insert({node.state, node.input}).second) continue;
-        const auto replies = arena.successors(k, node.state, node.input);
+        if (!seen.insert({alike(node.state), node.input}).second) continue;
+        const auto replies = replies_of.successors(node.state, node.input);
         if (!replies) return false;
         std::set<Valuation> answered;
-        for (const uint32_t s : node.successors) answered.insert(cs.nodes[s].state);
+        for (const uint32_t s : node.successors) answered.insert(alike(cs.nodes[s].state));
         for (const auto& r : *replies)
-            if (answered.count(r) == 0 && !lost_at_once(closures, r)) return false;
+            if (answered.count(alike(r)) == 0 && !lost_at_once(closures, r)) return false;
     }
     if (!query.initial_input) return true;
     std::set<Valuation> answered;
-    for (const uint32_t q : query.initial) answered.insert(cs.nodes[q].state);
-    for (const auto& s : arena.starts(k, *query.initial_input))
-        if (answered.count(s) == 0 && !lost_at_once(closures, s)) return false;
+    for (const uint32_t q : query.initial) answered.insert(alike(cs.nodes[q].state));
+    for (const auto& s : replies_of.starts(*query.initial_input))
+        if (answered.count(alike(s)) == 0 && !lost_at_once(closures, s)) return false;
     return true;
+}
+
+// The variables of `spec` whose value its game never reads: no transition reads the
+// current value, no goal either value.
+std::vector<uint32_t> unread_in_game(const Gr1Spec& spec) {
+    std::vector<uint32_t> out = unread_variables(spec);
+    for (const Part p : {Part::EnvGoals, Part::SysGoals})
+        for (const auto& c : spec.part(p))
+            for (const VarRef r : c.formula.support()) std::erase(out, r.var);
+    return out;
+}
+
+// The indices, in `part`, of the groups `keep` keeps there (ascending).
+std::vector<uint32_t> kept_of_part(const std::vector<GuaranteeRef>& groups, const std::vector<bool>& keep, Part part) {
+    std::vector<uint32_t> out;
+    for (size_t g = 0; g < groups.size(); ++g)
+        if (keep[g] && groups[g].part == part) out.push_back(groups[g].index);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+constexpr uint32_t kClosureShrinks = 64;  // members tried for removal by the closure check
+
+// Drops, in turn, the members of `core` that are not critical and without which the
+// closure still holds modulo the variables the rest leaves unread (each such set is
+// recorded unrealizable in `oracle`); at most kClosureShrinks tries.
+CoreSet shrink_closed(const Gr1Spec& spec, const Counterstrategy& cs, const encoder::ClosureQuery& query,
+                      RealizabilityOracle& oracle, CoreSet core) {
+    std::vector<bool> keep = keep_vector(oracle.groups(), core);
+    uint32_t tries = 0;
+    for (size_t g = 0; g < keep.size() && tries < kClosureShrinks; ++g) {
+        if (!keep[g] || oracle.critical(g) || oracle.groups()[g].part == Part::SysGoals) continue;
+        keep[g] = false;
+        if (oracle.known(keep).value_or(false)) {
+            keep[g] = true;
+            continue;
+        }
+        ++tries;
+        const Gr1Spec restricted = restrict_guarantees(spec, oracle.groups(), oracle.with_idle(keep));
+        StateReplies replies(restricted);
+        if (answers_at_nodes(spec, replies, kept_of_part(oracle.groups(), keep, Part::SysTrans), cs, query,
+                             unread_in_game(restricted))) {
+            oracle.record(keep, false);
+        } else {
+            keep[g] = true;
+        }
+    }
+    core.safety = kept_of_part(oracle.groups(), keep, Part::SysTrans);
+    core.init = kept_of_part(oracle.groups(), keep, Part::SysInit);
+    return core;
 }
 
 }  // namespace
@@ -160,6 +219,11 @@ ClosureOutcome explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs
     std::sort(mo.cases.begin(), mo.cases.end());
     mo.cases.erase(std::unique(mo.cases.begin(), mo.cases.end()), mo.cases.end());
     if (u.init_world != 0) mo.cases.push_back(u.init_world);
+    std::set<GuaranteeRef> critical;  // in every core: the MUS need not try them
+    for (size_t k = 0; k < oracle.groups().size(); ++k)
+        if (oracle.critical(k)) critical.insert(oracle.groups()[k]);
+    for (encoder::GroupId id = 0; id < cnf.groups().size(); ++id)
+        if (critical.count({cnf.group(id).provenance.part, cnf.group(id).conjunct}) != 0) mo.necessary.push_back(id);
     const encoder::MusResult mus = encoder::group_mus(cnf, mo, budget);
     e.sat_calls += mus.sat_calls;
     e.depth = 1;
@@ -187,22 +251,19 @@ ClosureOutcome explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs
         if (spec.part(Part::SysTrans)[c].provenance.origin == Origin::Topology) within.push_back(c);
     explain_deadlock_cases(spec, cs, query.nodes, within, options, e, budget);
     e.core = std::move(core);
-    ClosureOutcome out{true, false};
+    ClosureOutcome out{true, false, std::nullopt};
     const auto t0 = std::chrono::steady_clock::now();
-    struct Timer {  // the labelled arena and its check count as checks, not as the SAT core
+    struct Timer {  // the check of the core counts as a check, not as the SAT core
         std::chrono::steady_clock::time_point t0;
         double& total;
         ~Timer() { total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
     } timer{t0, e.stats.check_seconds};
     const std::vector<bool> keep = keep_vector(oracle.groups(), e.core);
-    if (!oracle.focus(keep, focus_limits(e, core_size(e.core)))) {
-        e.notes.push_back("the core's arena is too large to label: each check builds its own");
-        return out;
-    }
-    const std::optional<KeptConjuncts> k = oracle.kept(keep);
-    if (k && answers_on_arena(spec, *oracle.labelled(), *k, e.core.safety, cs, query)) {
+    StateReplies replies(restrict_guarantees(spec, oracle.groups(), oracle.with_idle(keep)));
+    if (answers_at_nodes(spec, replies, e.core.safety, cs, query)) {
         oracle.record(keep, false);
         out.checked = true;
+        out.closed = shrink_closed(spec, cs, query, oracle, e.core);
     } else {
         e.notes.push_back("the arena allows a reply the counterstrategy does not answer (internal inconsistency)");
         e.verified = false;

@@ -8,6 +8,8 @@
 // what is closed, so the sentences that keep the robot on it are in the core.
 #pragma once
 
+#include <optional>
+
 #include "explain/explanation.h"
 #include "explain/minimize.h"
 
@@ -16,6 +18,10 @@ namespace gr1x {
 struct ClosureOutcome {
     bool found = false;    // a core came out (false: the query was satisfiable, an internal error, noted)
     bool checked = false;  // the oracle's arena confirmed it: recorded there as unrealizable
+    // With `checked`: the core less the members without which the closure still holds
+    // (compared modulo the variables the rest leaves unread), each such set recorded
+    // unrealizable in the oracle.
+    std::optional<CoreSet> closed;
 };
 
 // The start closed: under `all` the losing initial node with the fewest reachable nodes;
@@ -24,10 +30,11 @@ struct ClosureOutcome {
 // (1), e.sat_calls, e.goal and e.trap_nodes (the nodes on cycles), e.deadlocks (each
 // reachable deadlock with the core's safeties that forbid every reply there, at most
 // options.max_deadlocks) and e.unexplained_deadlocks (the rest).
-// The core is then checked without SAT: `oracle` is focused on it and its labelled arena
-// must show that every reply (and start) the core allows at the closed nodes is one the
-// counterstrategy answers. That, with the solver's counterstrategy, makes the core
-// unrealizable; the oracle records it so (no fixpoint needed).
+// The group-MUS does not try the groups that `oracle` knows to be critical. The core is
+// then checked without SAT: every reply (and start) the core allows at the closed nodes,
+// enumerated from its formulas, must be one the counterstrategy answers. That, with the
+// solver's counterstrategy, makes the core unrealizable; the oracle records it so (no
+// arena, no fixpoint needed).
 // Everything it builds is charged to `budget` (if any).
 ClosureOutcome explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs, InitSemantics init,
                                   const ExplainOptions& options, RealizabilityOracle& oracle, Explanation& e,

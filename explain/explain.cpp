@@ -8,6 +8,7 @@
 #include "explain/deadlock_core.h"
 #include "explain/explanation.h"
 #include "explain/livelock_core.h"
+#include "solver/critical_guarantees.h"
 
 namespace gr1x {
 
@@ -119,6 +120,31 @@ ClosureOutcome find_sat_core(const Gr1Spec& spec, InitSemantics init, const Expl
     return {};
 }
 
+// Tells `oracle` what the spec's own arena proves (solver/critical_guarantees.h): the
+// critical groups, and that a subset without goals is realizable when it is.
+void prove_critical(const Gr1Spec& spec, const Arena& arena, InitSemantics init, RealizabilityOracle& oracle,
+                    ResourceBudget& budget) {
+    MemoryCharge held(&budget);
+    held.set(arena.bytes(), [] { return "while proving guarantees critical"; });
+    CriticalCandidates c;
+    for (const GuaranteeRef& g : oracle.groups())
+        (g.part == Part::SysTrans  ? c.sys_trans
+         : g.part == Part::SysInit ? c.sys_init
+                                   : c.sys_goals)
+            .push_back(g.index);
+    const CriticalProofs p = critical_guarantees(spec, arena, init, c, &budget);
+    std::vector<bool> critical, no_goal;
+    size_t t = 0, i = 0, k = 0;
+    for (const GuaranteeRef& g : oracle.groups()) {
+        critical.push_back(g.part == Part::SysTrans  ? p.sys_trans[t++]
+                           : g.part == Part::SysInit ? p.sys_init[i++]
+                                                     : p.sys_goals[k++]);
+        no_goal.push_back(g.part != Part::SysGoals);
+    }
+    oracle.set_critical(std::move(critical));
+    if (p.without_goals) oracle.record(no_goal, true);
+}
+
 }  // namespace
 
 void count_query(Explanation& e, uint64_t clauses) {
@@ -152,7 +178,10 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
     // The closure and deadlock queries read the replies into lost states as closed: the
     // arena can leave them out (most of the states of specs with `G p` guarantees).
     so.counterstrategy_without_lost_replies = options.unroll == UnrollMethod::Closure;
+    so.keep_arena = true;
     e.result = solve_for_explanation(spec, so, &budget);
+    const std::optional<Arena> arena = std::move(e.result.arena);
+    e.result.arena.reset();
     if (e.result.realizable) return e;
     const InitSemantics init = options.solve.init.value_or(spec.init);
     if (options.coarse) e.coarse = coarse_core(spec, *e.result.diagnosis);
@@ -164,14 +193,33 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
     const std::vector<bool> all(oracle.groups().size(), true);
     oracle.record(all, false);
     auto t0 = std::chrono::steady_clock::now();
+    if (arena) prove_critical(spec, *arena, init, oracle, budget);
+    e.stats.critical_seconds = seconds_since(t0);
+    for (size_t g = 0; g < oracle.groups().size(); ++g) e.stats.critical_guarantees += oracle.critical(g) ? 1 : 0;
+    t0 = std::chrono::steady_clock::now();
     const ClosureOutcome closure = find_sat_core(spec, init, options, oracle, e, budget);
     e.stats.core_seconds = seconds_since(t0) - e.stats.check_seconds;
     e.sat_core = e.core;
+    if (closure.closed && core_size(*closure.closed) < core_size(e.core)) {
+        e.core = *closure.closed;
+        e.notes.push_back(
+            "the closure still holds without some sentences of the SAT core (they only closed escapes "
+            "the counterstrategy never needs): they were removed");
+    }
     t0 = std::chrono::steady_clock::now();
     if (closure.found) e.verified = true;  // by construction; the arena or the trimming confirms it
     std::optional<MinimalCore> trimmed;
     if (e.verified) {
-        if (!closure.found && !oracle.focus(keep_vector(oracle.groups(), e.core), focus_limits(e, core_size(e.core))))
+        // The deletion checks the members not known critical, on the core's labelled arena.
+        const std::vector<bool> keep = keep_vector(oracle.groups(), e.core);
+        bool open = false;
+        for (size_t g = 0; g < keep.size() && !open; ++g) {
+            if (!keep[g]) continue;
+            std::vector<bool> without = keep;
+            without[g] = false;
+            open = !oracle.known(without);
+        }
+        if (open && !oracle.focus(keep, focus_limits(e, core_size(e.core))))
             e.notes.push_back("the core's arena is too large to label: each check builds its own");
         trimmed = trim(oracle, e, closure.found && !closure.checked);
     }
@@ -194,6 +242,7 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
     e.stats.check_seconds += seconds_since(t0);
     e.stats.arena_builds = oracle.arena_builds();
     e.stats.attraction_proofs = oracle.attraction_proofs();
+    e.stats.critical_answers = oracle.critical_answers();
     e.explained = true;
     return e;
 }

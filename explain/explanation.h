@@ -49,12 +49,15 @@ struct DeadlockCase {
 
 // Where an explanation's time went (the --stats line of explain).
 struct ExplainStats {
-    double core_seconds = 0;         // finding the SAT core (queries built and their group-MUS)
-    double check_seconds = 0;        // realizability checks: verification, trimming, minimization
-    uint64_t clauses = 0;            // clauses of every SAT query built, summed
-    uint64_t largest_query = 0;      // clauses of the largest one
-    uint32_t arena_builds = 0;       // arenas the checks built (a labelled arena counts once)
-    uint32_t attraction_proofs = 0;  // checks answered by attraction to a known winning region
+    double core_seconds = 0;           // finding the SAT core (queries built and their group-MUS)
+    double check_seconds = 0;          // realizability checks: verification, trimming, minimization
+    uint64_t clauses = 0;              // clauses of every SAT query built, summed
+    uint64_t largest_query = 0;        // clauses of the largest one
+    uint32_t arena_builds = 0;         // arenas the checks built (a labelled arena counts once)
+    uint32_t attraction_proofs = 0;    // checks answered by attraction to a known winning region
+    uint32_t critical_guarantees = 0;  // groups proved critical on the spec's arena (no check needed)
+    uint32_t critical_answers = 0;     // questions answered by them instead of a check
+    double critical_seconds = 0;       // proving them
 };
 
 struct Explanation {

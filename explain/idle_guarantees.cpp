@@ -11,15 +11,19 @@ namespace {
 
 constexpr uint64_t kMaxEvaluations = uint64_t{1} << 18;
 
-// The variables read by the conjuncts of the spec other than SysTrans[skip] and the
-// initial conditions.
-std::set<uint32_t> read_elsewhere(const Gr1Spec& spec, uint32_t skip) {
+// The variables a formula reads (current or next), each once.
+std::set<uint32_t> variables_read(const Formula& f) {
     std::set<uint32_t> out;
+    for (const VarRef r : f.support()) out.insert(r.var);
+    return out;
+}
+
+// Per variable: how many conjuncts read it, of every part but the initial conditions.
+std::vector<uint32_t> readers(const Gr1Spec& spec) {
+    std::vector<uint32_t> out(spec.variables.size(), 0);
     for (const Part p : {Part::EnvTrans, Part::SysTrans, Part::EnvGoals, Part::SysGoals})
-        for (uint32_t k = 0; k < spec.part(p).size(); ++k) {
-            if (p == Part::SysTrans && k == skip) continue;
-            for (const VarRef r : spec.part(p)[k].formula.support()) out.insert(r.var);
-        }
+        for (const auto& c : spec.part(p))
+            for (const uint32_t v : variables_read(c.formula)) ++out[v];
     return out;
 }
 
@@ -56,13 +60,13 @@ private:
     std::vector<int32_t>& values_;
 };
 
-bool idle(const Gr1Spec& spec, uint32_t k) {
+// `readers`: readers(spec); SysTrans[k] is one of them for each variable it reads.
+bool idle(const Gr1Spec& spec, uint32_t k, const std::vector<uint32_t>& readers) {
     const auto n = static_cast<uint32_t>(spec.variables.size());
     const Formula& f = spec.part(Part::SysTrans)[k].formula;
-    const std::set<uint32_t> elsewhere = read_elsewhere(spec, k);
     std::vector<uint32_t> chosen, given;  // slots: the private next values, the rest
     for (const VarRef r : f.support()) {
-        const bool mine = spec.variables[r.var].player == Player::Sys && elsewhere.count(r.var) == 0;
+        const bool mine = spec.variables[r.var].player == Player::Sys && readers[r.var] == 1;
         (r.next && mine ? chosen : given).push_back(r.next ? n + r.var : r.var);
     }
     if (chosen.empty()) return false;
@@ -86,8 +90,9 @@ bool idle(const Gr1Spec& spec, uint32_t k) {
 
 std::vector<uint32_t> idle_safeties(const Gr1Spec& spec) {
     std::vector<uint32_t> out;
+    const std::vector<uint32_t> count = readers(spec);
     for (uint32_t k = 0; k < spec.part(Part::SysTrans).size(); ++k)
-        if (spec.part(Part::SysTrans)[k].provenance.origin == Origin::User && idle(spec, k)) out.push_back(k);
+        if (spec.part(Part::SysTrans)[k].provenance.origin == Origin::User && idle(spec, k, count)) out.push_back(k);
     return out;
 }
 

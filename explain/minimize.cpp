@@ -55,12 +55,25 @@ std::vector<bool> RealizabilityOracle::with_idle(std::vector<bool> keep) const {
     return keep;
 }
 
-bool RealizabilityOracle::realizable(const std::vector<bool>& asked) {
+std::optional<bool> RealizabilityOracle::known(const std::vector<bool>& asked) const {
     const std::vector<bool> keep = with_idle(asked);
+    for (size_t g = 0; g < keep.size() && g < critical_.size(); ++g)
+        if (critical_[g] && !keep[g]) return true;
     for (const auto& r : realizable_sets_)
         if (flags_within(keep, r)) return true;
     for (const auto& u : unrealizable_sets_)
         if (flags_within(u, keep)) return false;
+    return std::nullopt;
+}
+
+bool RealizabilityOracle::realizable(const std::vector<bool>& asked) {
+    const std::vector<bool> keep = with_idle(asked);
+    for (size_t g = 0; g < keep.size() && g < critical_.size(); ++g)
+        if (critical_[g] && !keep[g]) {
+            ++critical_answers_;
+            return true;
+        }
+    if (const std::optional<bool> answer = known(keep)) return *answer;
     ++checks_;
     // A check filters a copy of the labelled arena's base: without room for one beside it,
     // the labelled arena is dropped and the checks rebuild (each smaller than the base).

@@ -60,8 +60,16 @@ public:
     std::optional<bool> try_realizable(const std::vector<bool>& keep);
     // The most a check's own arena may hold for try_realizable (default: no cap of its own).
     void set_check_cap(const FocusLimits& cap) { check_cap_ = cap; }
+    // The answer without a check (from what is recorded and the critical groups), if any.
+    [[nodiscard]] std::optional<bool> known(const std::vector<bool>& keep) const;
     // Records an answer known otherwise (e.g. the whole spec, already solved).
     void record(const std::vector<bool>& keep, bool realizable);
+    // Per group: proved critical (solver/critical_guarantees.h), so that every subset
+    // without it is realizable; such questions are answered without a check.
+    void set_critical(std::vector<bool> critical) { critical_ = std::move(critical); }
+    [[nodiscard]] bool critical(size_t g) const { return g < critical_.size() && critical_[g]; }
+    // Questions answered so.
+    [[nodiscard]] uint32_t critical_answers() const { return critical_answers_; }
     // Builds the labelled arena for the subsets of `universe` (the groups outside it
     // dropped); later checks of such subsets use it. Returns false, and checks keep
     // rebuilding, when that arena would exceed `limits` or the memory limit.
@@ -78,12 +86,13 @@ public:
     [[nodiscard]] uint32_t attraction_proofs() const { return attraction_proofs_; }
     [[nodiscard]] uint32_t arena_builds() const { return arena_builds_; }
     [[nodiscard]] const std::vector<GuaranteeRef>& groups() const { return groups_; }
+    // `keep` with the idle safeties (explain/idle_guarantees.h) kept: what a check solves.
+    [[nodiscard]] std::vector<bool> with_idle(std::vector<bool> keep) const;
     [[nodiscard]] const SolveOptions& options() const { return options_; }
     [[nodiscard]] ResourceBudget* budget() const { return budget_; }
 
 private:
     [[nodiscard]] bool in_focus(const std::vector<bool>& keep) const;
-    [[nodiscard]] std::vector<bool> with_idle(std::vector<bool> keep) const;
     [[nodiscard]] bool solve_directly(const std::vector<bool>& keep);
     [[nodiscard]] bool solve_labelled(const KeptConjuncts& keep);
     void charge();
@@ -96,6 +105,8 @@ private:
     uint32_t checks_ = 0;
     uint32_t arena_builds_ = 0;
     uint32_t attraction_proofs_ = 0;
+    uint32_t critical_answers_ = 0;
+    std::vector<bool> critical_;  // per group, set_critical's
     std::vector<bool> universe_;
     std::optional<LabelledArena> labelled_;
     std::optional<KeptConjuncts> expected_;    // expect_subsets_of's set, on labelled_

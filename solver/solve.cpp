@@ -126,6 +126,7 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const Resour
         result.counterstrategy->omits_lost_replies = arena.pruned;
     }
     result.stats.extraction_seconds = seconds_since(t0);
+    if (options.keep_arena) result.arena = std::move(arena);
     return result;
 }
 

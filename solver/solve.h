@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "solver/arena.h"
 #include "solver/diagnosis.h"
 #include "solver/progress.h"
 #include "solver/resource_budget.h"
@@ -47,6 +48,8 @@ struct SolveOptions {
     // Off by default: watching costs about as much again per edge as building it.
     bool stop_at_forced_deadlock = false;
     std::function<void(const Progress&)> progress;  // called about once a second, may be empty
+    // Hand the arena back in SolveResult::arena (for analyses on the same game graph).
+    bool keep_arena = false;
 };
 
 // Counted over the states reachable from the initial states (theta_e & theta_s) under
@@ -84,6 +87,7 @@ struct SolveResult {
     std::optional<Strategy> strategy;
     std::optional<Counterstrategy> counterstrategy;
     std::optional<Diagnosis> diagnosis;
+    std::optional<Arena> arena;  // with SolveOptions::keep_arena; the caller's to charge
     SolveCounts counts;
     SolveStats stats;
 };

@@ -98,7 +98,9 @@ TEST(ExplainLimits, TheReactiveUnrollingItsSolverAndItsMusAreCounted) {
 }
 
 TEST(ExplainLimits, TheRealizabilityChecksOfMinimizeAreCounted) {
-    const std::string args = "explain --json --minimize " + grid("livelock");
+    // The deadlock variant: in the livelock every member of the core is proved critical on
+    // the spec's own arena (solver/critical_guarantees.h), so minimizing it needs no check.
+    const std::string args = "explain --json --minimize " + grid("deadlock");
     const auto runs = scan(args);
     const std::string check = stop_in(runs, "(in realizability check ", 20);
     EXPECT_NE(check.find("of the explanation)"), std::string::npos) << check;
