@@ -1,6 +1,7 @@
 #include "encoder/mus.h"
 
 #include <algorithm>
+#include <set>
 #include <stdexcept>
 
 #include "encoder/sat.h"
@@ -40,7 +41,13 @@ public:
         for (const Lit l : options.assumptions)
             if (static_cast<uint32_t>(var_of(l)) <= cnf.num_vars()) fixed_[static_cast<size_t>(var_of(l))] = 1;
         for (const GroupId g : options.groups ? *options.groups : cnf.all_groups()) in_work_.at(g) = 1;
-        for (const GroupId g : options.necessary) critical_.at(g) = 1;
+        // A group known necessary is assumed once and for all: its selector becomes a unit
+        // clause, so that no query propagates it again (and no refutation names it).
+        for (const GroupId g : options.necessary) {
+            critical_.at(g) = 1;
+            given_.insert(g);
+            solver_.add_clause(std::vector<Lit>{cnf.group(g).selector});
+        }
         if (options.model_rotation) index_clauses();
         charge_tables();
     }
@@ -93,7 +100,7 @@ private:
     bool solve_without(GroupId skip) {
         std::vector<Lit> assumptions = options_.assumptions;
         for (const GroupId g : assume_order_)
-            if (in_work_[g] && g != skip) assumptions.push_back(cnf_.group(g).selector);
+            if (in_work_[g] && g != skip && given_.count(g) == 0) assumptions.push_back(cnf_.group(g).selector);
         const bool sat = options_.cases.empty() ? solve_whole(assumptions) : solve_cases(assumptions, skip);
         have_core_ = !sat;
         if (sat) save_model();
@@ -151,7 +158,7 @@ private:
         std::vector<char> in_core(in_work_.size(), 0);
         for (const GroupId g : failed_) in_core[g] = 1;
         for (GroupId g = 0; g < in_work_.size(); ++g) {
-            if (!in_work_[g] || in_core[g] || levels_[g] != level) continue;
+            if (!in_work_[g] || in_core[g] || levels_[g] != level || given_.count(g) != 0) continue;
             in_work_[g] = 0;
             const std::vector<Lit> off{-cnf_.group(g).selector};
             solver_.add_clause(off);  // never assumed again
@@ -270,6 +277,7 @@ private:
     MemoryCharge charge_;  // the tables below
     std::vector<char> in_work_;
     std::vector<char> critical_;
+    std::set<GroupId> given_;                           // MusOptions::necessary
     std::vector<char> fixed_;                           // variables of the extra assumptions: never flipped
     std::vector<char> model_;                           // index: variable
     std::vector<std::vector<uint32_t>> occurs_;         // literal index -> clauses

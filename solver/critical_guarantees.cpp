@@ -21,7 +21,7 @@ namespace {
 constexpr size_t kMaxStartClasses = 64;        // classes of the starts that need a proof
 constexpr uint32_t kClassesPerSafety = 4096;   // classes tried as the escape of one safety
 constexpr uint32_t kPollsPerEnumeration = 64;  // of 4096 search steps each: then not proved
-constexpr size_t kEnumeratorsKept = 4096;      // reply enumerators cached by conjunct set
+constexpr size_t kEnumeratorsKept = 64;        // reply enumerators cached by conjunct set
 constexpr size_t kMaxMissingGroups = 64;       // initial inputs without a start in W
 constexpr uint32_t kOutsideTargets = 8;        // replies outside the arena looked at per move
 constexpr uint32_t kOutsideInputs = 64;        // environment moves there, at most
@@ -53,8 +53,13 @@ private:
     [[nodiscard]] std::vector<int32_t> replies(const std::vector<uint32_t>& active, int32_t* slots, bool& complete);
     [[nodiscard]] std::optional<uint32_t> find(const int32_t* values) const;
     MoveEnumerator& enumerator(const std::vector<uint32_t>& active);
+    // Checks the limits with what the proofs hold beside the arena (its indices, the
+    // classes, the reply enumerators' caches).
     void check(const std::string& where) const {
-        if (budget_ != nullptr) budget_->check(0, [&] { return "while proving guarantees critical, " + where; });
+        if (budget_ == nullptr) return;
+        uint64_t held = tables_bytes_;
+        for (const auto& [key, en] : enumerators_) held += en.cache_bytes() + 4 * key.size();
+        budget_->check(held, [&] { return "while proving guarantees critical, " + where; });
     }
 
     const Gr1Spec& spec_;
@@ -81,7 +86,8 @@ private:
     std::map<std::vector<uint32_t>, MoveEnumerator> enumerators_;
     std::optional<MoveEnumerator> env_moves_;  // the environment's next values under rho_e
     uint32_t polls_ = 0;
-    uint32_t dropped_ = 0;  // the safety being tried
+    uint32_t dropped_ = 0;       // the safety being tried
+    uint64_t tables_bytes_ = 0;  // the index and the classes
 };
 
 Prover::Prover(const Gr1Spec& spec, const Arena& arena, InitSemantics init, const std::vector<uint32_t>& safeties,
@@ -198,6 +204,8 @@ void Prover::make_classes(const std::vector<uint32_t>& safeties) {
         }
         if ((k & 0xff) == 0) check("after " + std::to_string(k) + " classes of states");
     }
+    tables_bytes_ = 4 * (uint64_t{by_packed_.capacity()} + class_of_.capacity() + class_states_.capacity());
+    for (const auto& t : sure_) tables_bytes_ += 24 + 4 * uint64_t{t.capacity()};
     make_needs();
 }
 
@@ -373,6 +381,7 @@ bool Prover::escapes(uint32_t cls, uint32_t c) {
 bool Prover::safety(uint32_t c) {
     if (c >= trans_.size()) throw std::out_of_range("critical_guarantees: unknown system safety");
     dropped_ = c;
+    check("safety " + std::to_string(c));
     if (!classes_ok_) return false;
     if (a_.pruned && !current_state_part(spec_.part(Part::SysTrans)[c].formula).is_true()) return false;
     uint32_t slot = 0;
@@ -395,7 +404,7 @@ bool Prover::safety(uint32_t c) {
                 helps.push_back(r);
         if (helps.empty()) continue;
         if (++tried > kClassesPerSafety) return false;
-        if ((tried & 0xff) == 0) check("safety " + std::to_string(c));
+        if ((tried & 0xff) == 0) check("safety " + std::to_string(c) + ", after " + std::to_string(tried) + " classes");
         if (!escapes(cls, c)) continue;
         for (const size_t r : helps) met[r] = true;
         left -= helps.size();
