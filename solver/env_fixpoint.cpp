@@ -21,6 +21,7 @@ public:
         count_.resize(a.num_moves());
         dead_ = Bitset(a.num_moves());
         queue_.resize(n);
+        one_true_env_goal_ = a.env_goals.size() == 1 && a.env_goals[0].count() == a.num_edges();
     }
 
     EnvFixpoint run() {
@@ -44,7 +45,7 @@ public:
             for (uint32_t j = 0; j < sys_goals; ++j) {
                 ++step;
                 std::vector<std::vector<uint32_t>> moves;
-                const Bitset y = nu_y(z, j, moves);
+                const Bitset y = one_true_env_goal_ ? nu_y_safe(z, j, moves) : nu_y(z, j, moves);
                 bool added = false;
                 y.for_each([&](uint32_t s) {
                     if (z.test(s)) return;
@@ -75,6 +76,61 @@ private:
             if (next == y) return y;
             y = std::move(next);
         }
+    }
+
+    /*------------------------------------------------------------------------------------
+     | nu_y() when the only environment goal is TRUE (every edge meets it): mu X then adds,
+     | in one round, every state with a move whose edges are all allowed, so nu Y is the
+     | environment's safety game (keep in Y; avoid J^s_j unless landing in Z). One pass with
+     | counters: a move dies at its first edge not allowed, a state leaves with its last
+     | live move. Post: the same Y and witness moves (each state's first live move) as nu_y.
+     *----------------------------------------------------------------------------------*/
+    Bitset nu_y_safe(const Bitset& z, uint32_t j, std::vector<std::vector<uint32_t>>& moves) {
+        const uint32_t n = a_.num_states();
+        const Bitset& js = a_.sys_goals[j];
+        ++passes_;
+        check_limits();
+        Bitset y(n, true);
+        std::vector<uint32_t>& live = count_;  // per state here: its moves not dead
+        live.assign(n, 0);
+        for (uint32_t m = 0; m < a_.num_moves(); ++m) {
+            if ((m & 0xffff) == 0xffff) check_limits();
+            bool dead = false;
+            for (uint32_t e = a_.edge_begin[m]; e < a_.edge_begin[m + 1] && !dead; ++e)
+                dead = js.test(e) && !z.test(a_.edge_target[e]);
+            dead_.assign(m, dead);
+            live[a_.move_state[m]] += dead ? 0 : 1;
+        }
+        uint32_t head = 0;
+        uint32_t tail = 0;
+        for (uint32_t s = 0; s < n; ++s)
+            if (live[s] == 0) {
+                y.reset(s);
+                queue_[tail++] = s;
+            }
+        while (head < tail) {
+            if ((head & 0xffff) == 0xffff) check_limits();
+            const uint32_t t = queue_[head++];
+            for (uint32_t k = a_.rev_begin[t]; k < a_.rev_begin[t + 1]; ++k) {
+                const uint32_t m = a_.edge_move[a_.rev_edge[k]];
+                if (dead_.test(m)) continue;
+                dead_.set(m);
+                const uint32_t s = a_.move_state[m];
+                if (--live[s] == 0) {
+                    y.reset(s);
+                    queue_[tail++] = s;
+                }
+            }
+        }
+        moves.assign(1, std::vector<uint32_t>(witnesses_ ? n : 0, EnvFixpoint::kNoMove));
+        if (witnesses_)
+            y.for_each([&](uint32_t s) {
+                uint32_t m = a_.move_begin[s];
+                while (dead_.test(m)) ++m;
+                moves[0][s] = m;
+            });
+        count_.resize(a_.num_moves());
+        return y;
     }
 
     // An edge is allowed when it lands in Y and, unless it lands in Z, avoids J^s_j; it
@@ -140,6 +196,7 @@ private:
     uint64_t passes_ = 0;
     std::vector<uint32_t> count_;
     Bitset dead_;
+    bool one_true_env_goal_ = false;
     std::vector<uint32_t> queue_;
 };
 

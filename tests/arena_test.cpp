@@ -249,6 +249,29 @@ TEST(Fixpoints, RegionsEqualTheReferenceOnRandomSpecs) {
 // reaches the other (by breadth-first search from every state), the numbers are 0 .. count-1,
 // and an edge between two components goes from the later-numbered to the earlier one
 // (Tarjan's reverse topological order).
+// With one TRUE environment goal the environment's fixpoint takes a one-pass safety game per
+// nu Y; the general iteration (forced here by a second, identical TRUE goal) gives the same
+// region, levels, prevented goals and witness moves.
+TEST(Fixpoints, OneTrueEnvironmentGoalGivesWhatTheGeneralIterationGives) {
+    size_t compared = 0;
+    for (uint64_t seed = 1; seed <= 2000; ++seed) {
+        const Gr1Spec spec = test::random_spec(seed, {});
+        if (!spec.part(Part::EnvGoals).empty()) continue;
+        const Arena a = build_arena(spec);
+        Arena twice = a;
+        twice.env_goals.push_back(twice.env_goals.front());
+        const EnvFixpoint one = solve_env_fixpoint(a, true);
+        const EnvFixpoint general = solve_env_fixpoint(twice, true);
+        ASSERT_EQ(one.losing, general.losing) << "seed " << seed;
+        EXPECT_EQ(one.level, general.level) << "seed " << seed;
+        EXPECT_EQ(one.prevented, general.prevented) << "seed " << seed;
+        for (size_t j = 0; j < one.witness.size(); ++j)
+            EXPECT_EQ(one.witness[j][0], general.witness[j][0]) << "seed " << seed;
+        compared += one.losing.count() > 0 ? 1 : 0;
+    }
+    EXPECT_GT(compared, 200U);
+}
+
 TEST(StateComponents, AreTheMutualReachabilityClassesInReverseTopologicalOrder) {
     for (uint64_t seed = 1; seed <= kSeeds; ++seed) {
         const Gr1Spec spec = test::random_spec(seed);

@@ -238,6 +238,42 @@ TEST(EncoderMus, ManyRandomCoresAreMinimal) {
     EXPECT_GT(rotated, 50U);
 }
 
+// Groups in every core (those a first MUS found necessary with all groups present: each is
+// needed by every unsatisfiable subset) given as necessary: the core is still unsatisfiable
+// and minimal (checked on a fresh solver), keeps them, and needs fewer SAT calls in all
+// (not always: refinement and model rotation take other paths).
+TEST(EncoderMus, NecessaryGroupsStayAndAreNotTried) {
+    std::mt19937 rng(17);
+    uint64_t calls = 0, calls_given = 0;
+    for (int i = 0; i < 300; ++i) {
+        const Cnf cnf = random_cnf(rng, 4 + static_cast<int>(rng() % 5), 4 + static_cast<int>(rng() % 10), 1);
+        const MusResult first = group_mus(cnf);
+        if (!first.unsat) continue;
+        SatSolver s = make_solver(cnf);
+        std::vector<GroupId> necessary;  // needed by every unsatisfiable subset: UNSAT fails without it
+        for (const GroupId g : cnf.all_groups()) {
+            std::vector<GroupId> rest;
+            for (const GroupId h : cnf.all_groups())
+                if (h != g) rest.push_back(h);
+            if (s.solve(cnf.selectors(rest))) necessary.push_back(g);
+        }
+        MusOptions o;
+        o.necessary = necessary;
+        const MusResult r = group_mus(cnf, o);
+        ASSERT_TRUE(r.unsat);
+        ASSERT_FALSE(s.solve(cnf.selectors(r.core))) << "instance " << i;
+        for (size_t k = 0; k < r.core.size(); ++k) {
+            auto less = r.core;
+            less.erase(less.begin() + static_cast<std::ptrdiff_t>(k));
+            ASSERT_TRUE(s.solve(cnf.selectors(less))) << "instance " << i << ": group " << r.core[k] << " not needed";
+        }
+        for (const GroupId g : necessary) EXPECT_TRUE(std::binary_search(r.core.begin(), r.core.end(), g));
+        calls += first.sat_calls;
+        calls_given += r.sat_calls;
+    }
+    EXPECT_LT(calls_given * 5, calls * 4) << calls_given << " SAT calls against " << calls;
+}
+
 TEST(EncoderMus, TopologyIsKeptWhenAUserSentenceWouldDoAsWell) {
     for (const bool topology_first : {true, false}) {
         Cnf cnf;
