@@ -214,7 +214,7 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
         const std::vector<bool> keep = keep_vector(oracle.groups(), e.core);
         bool open = false;
         for (size_t g = 0; g < keep.size() && !open; ++g) {
-            if (!keep[g]) continue;
+            if (!keep[g] || oracle.critical(g)) continue;
             std::vector<bool> without = keep;
             without[g] = false;
             open = !oracle.known(without);

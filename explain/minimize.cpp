@@ -55,10 +55,15 @@ std::vector<bool> RealizabilityOracle::with_idle(std::vector<bool> keep) const {
     return keep;
 }
 
+void RealizabilityOracle::set_critical(std::vector<bool> critical) {
+    critical_ = std::move(critical);
+    for (size_t g = 0; g < critical_.size() && g < idle_.size(); ++g)
+        if (idle_[g]) critical_[g] = false;  // kept in every check: dropping one is never asked
+}
+
 std::optional<bool> RealizabilityOracle::known(const std::vector<bool>& asked) const {
+    if (drops_critical(asked)) return true;
     const std::vector<bool> keep = with_idle(asked);
-    for (size_t g = 0; g < keep.size() && g < critical_.size(); ++g)
-        if (critical_[g] && !keep[g]) return true;
     for (const auto& r : realizable_sets_)
         if (flags_within(keep, r)) return true;
     for (const auto& u : unrealizable_sets_)
@@ -66,13 +71,18 @@ std::optional<bool> RealizabilityOracle::known(const std::vector<bool>& asked) c
     return std::nullopt;
 }
 
+bool RealizabilityOracle::drops_critical(const std::vector<bool>& asked) const {
+    for (size_t g = 0; g < asked.size() && g < critical_.size(); ++g)  // critical ones are never idle
+        if (critical_[g] && !asked[g]) return true;
+    return false;
+}
+
 bool RealizabilityOracle::realizable(const std::vector<bool>& asked) {
+    if (drops_critical(asked)) {
+        ++critical_answers_;
+        return true;
+    }
     const std::vector<bool> keep = with_idle(asked);
-    for (size_t g = 0; g < keep.size() && g < critical_.size(); ++g)
-        if (critical_[g] && !keep[g]) {
-            ++critical_answers_;
-            return true;
-        }
     if (const std::optional<bool> answer = known(keep)) return *answer;
     ++checks_;
     // A check filters a copy of the labelled arena's base: without room for one beside it,
@@ -87,7 +97,7 @@ bool RealizabilityOracle::realizable(const std::vector<bool>& asked) {
 }
 
 std::optional<bool> RealizabilityOracle::try_realizable(const std::vector<bool>& keep) {
-    if (!check_cap_ || kept(keep)) return realizable(keep);  // a labelled check builds no arena
+    if (!check_cap_ || drops_critical(keep) || kept(keep)) return realizable(keep);  // no arena of its own
     struct Uncap {
         bool& capped;
         ~Uncap() { capped = false; }

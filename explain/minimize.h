@@ -66,7 +66,7 @@ public:
     void record(const std::vector<bool>& keep, bool realizable);
     // Per group: proved critical (solver/critical_guarantees.h), so that every subset
     // without it is realizable; such questions are answered without a check.
-    void set_critical(std::vector<bool> critical) { critical_ = std::move(critical); }
+    void set_critical(std::vector<bool> critical);
     [[nodiscard]] bool critical(size_t g) const { return g < critical_.size() && critical_[g]; }
     // Questions answered so.
     [[nodiscard]] uint32_t critical_answers() const { return critical_answers_; }
@@ -93,6 +93,7 @@ public:
 
 private:
     [[nodiscard]] bool in_focus(const std::vector<bool>& keep) const;
+    [[nodiscard]] bool drops_critical(const std::vector<bool>& asked) const;
     [[nodiscard]] bool solve_directly(const std::vector<bool>& keep);
     [[nodiscard]] bool solve_labelled(const KeptConjuncts& keep);
     void charge();

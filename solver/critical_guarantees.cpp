@@ -45,6 +45,10 @@ public:
     [[nodiscard]] bool safety(uint32_t c);
 
 private:
+    struct Replies {
+        MoveEnumerator enumerator;
+        size_t hint = 0;  // the reply row that last led into W: tried first
+    };
     void make_classes(const std::vector<uint32_t>& safeties);
     void make_needs();
     [[nodiscard]] bool escapes(uint32_t cls, uint32_t c);
@@ -52,13 +56,13 @@ private:
     [[nodiscard]] bool wins_in_one(const std::vector<int32_t>& state, uint32_t c);
     [[nodiscard]] std::vector<int32_t> replies(const std::vector<uint32_t>& active, int32_t* slots, bool& complete);
     [[nodiscard]] std::optional<uint32_t> find(const int32_t* values) const;
-    MoveEnumerator& enumerator(const std::vector<uint32_t>& active);
+    Replies& enumerator(const std::vector<uint32_t>& active);
     // Checks the limits with what the proofs hold beside the arena (its indices, the
     // classes, the reply enumerators' caches).
     void check(const std::string& where) const {
         if (budget_ == nullptr) return;
         uint64_t held = tables_bytes_;
-        for (const auto& [key, en] : enumerators_) held += en.cache_bytes() + 4 * key.size();
+        for (const auto& [key, r] : enumerators_) held += r.enumerator.cache_bytes() + 4 * key.size();
         budget_->check(held, [&] { return "while proving guarantees critical, " + where; });
     }
 
@@ -83,7 +87,7 @@ private:
     std::vector<std::vector<uint32_t>> needs_;
     std::vector<Bitset> reach_;  // per start class (indices in needs_): the classes it surely reaches
     bool classes_ok_ = false;
-    std::map<std::vector<uint32_t>, MoveEnumerator> enumerators_;
+    std::map<std::vector<uint32_t>, Replies> enumerators_;
     std::optional<MoveEnumerator> env_moves_;  // the environment's next values under rho_e
     uint32_t polls_ = 0;
     uint32_t dropped_ = 0;       // the safety being tried
@@ -259,25 +263,25 @@ void Prover::make_needs() {
     classes_ok_ = true;
 }
 
-MoveEnumerator& Prover::enumerator(const std::vector<uint32_t>& active) {
+Prover::Replies& Prover::enumerator(const std::vector<uint32_t>& active) {
     const auto it = enumerators_.find(active);
     if (it != enumerators_.end()) return it->second;
     if (enumerators_.size() >= kEnumeratorsKept) enumerators_.clear();
     std::vector<CompiledFormula> conjuncts;
     for (const uint32_t k : active) conjuncts.push_back(trans_[k]);
-    MoveEnumerator& en =
-        enumerators_.emplace(active, MoveEnumerator(sys_next_, std::move(conjuncts), domains_)).first->second;
-    en.set_poll([this] {
+    Replies& r = enumerators_.emplace(active, Replies{MoveEnumerator(sys_next_, std::move(conjuncts), domains_), 0})
+                     .first->second;
+    r.enumerator.set_poll([this] {
         if (++polls_ > kPollsPerEnumeration) throw Abandoned{};
     });
-    return en;
+    return r;
 }
 
 // The system's next values (sys_vars order, one row each) allowed under `active` at
 // `slots` (current values and the environment's next ones); `complete` false when the
 // enumeration was abandoned.
 std::vector<int32_t> Prover::replies(const std::vector<uint32_t>& active, int32_t* slots, bool& complete) {
-    MoveEnumerator& en = enumerator(active);
+    MoveEnumerator& en = enumerator(active).enumerator;
     polls_ = 0;
     try {
         const MoveEnumerator::Solutions sol = en.solutions(slots);
@@ -297,18 +301,30 @@ std::vector<int32_t> Prover::replies(const std::vector<uint32_t>& active, int32_
 bool Prover::reply_into_win(uint32_t m, const std::vector<uint32_t>& active, int32_t* slots) {
     const size_t width = a_.env_vars.size();
     for (size_t k = 0; k < width; ++k) slots[n_ + a_.env_vars[k]] = a_.inputs[size_t{a_.move_input[m]} * width + k];
-    bool complete = false;
-    const std::vector<int32_t> rows = replies(active, slots, complete);
+    Replies& r = enumerator(active);
+    MoveEnumerator::Solutions sol;
+    polls_ = 0;
+    try {
+        sol = r.enumerator.solutions(slots);
+    } catch (const Abandoned&) {
+        enumerators_.erase(active);
+        return false;
+    }
     std::vector<int32_t> target(n_);
     for (const uint32_t v : a_.env_vars) target[v] = slots[n_ + v];
-    const size_t sys = a_.sys_vars.size();
-    uint32_t outside = 0;
-    for (size_t j = 0; sys > 0 && j < rows.size() / sys; ++j) {
-        for (size_t k = 0; k < sys; ++k) target[a_.sys_vars[k]] = rows[j * sys + k];
+    std::vector<std::vector<int32_t>> outside;  // replies to states outside the arena, a few
+    for (uint32_t i = 0; i < sol.count; ++i) {
+        const uint32_t j = static_cast<uint32_t>((r.hint + i) % sol.count);
+        for (size_t k = 0; k < a_.sys_vars.size(); ++k) target[a_.sys_vars[k]] = sol[j][k];
         const std::optional<uint32_t> t = find(target.data());
-        if (t ? win_.test(*t) : ++outside <= kOutsideTargets && wins_in_one(target, dropped_)) return true;
+        if (t && win_.test(*t)) {
+            r.hint = j;
+            return true;
+        }
+        if (!t && outside.size() < kOutsideTargets) outside.push_back(target);
     }
-    return false;
+    // wins_in_one enumerates again (sol is then stale).
+    return std::any_of(outside.begin(), outside.end(), [&](const auto& v) { return wins_in_one(v, dropped_); });
 }
 
 // Does the system, at `state` (a valuation outside the arena), have under every environment
