@@ -25,6 +25,10 @@ constexpr size_t kEnumeratorsKept = 64;        // reply enumerators cached by co
 constexpr size_t kMaxMissingGroups = 64;       // initial inputs without a start in W
 constexpr uint32_t kOutsideTargets = 8;        // replies outside the arena looked at per move
 constexpr uint32_t kOutsideInputs = 64;        // environment moves there, at most
+constexpr size_t kGoalsTried = 8;              // goals proved by a fixpoint each, at most
+// The safeties' proofs stop after this many moves examined and replies looked up, plus
+// 4 per edge of the arena: a bounded multiple of what the arena cost.
+constexpr uint64_t kBaseWork = uint64_t{1} << 20;
 
 struct Abandoned {};  // an enumeration of replies took too long
 
@@ -92,6 +96,8 @@ private:
     uint32_t polls_ = 0;
     uint32_t dropped_ = 0;       // the safety being tried
     uint64_t tables_bytes_ = 0;  // the index and the classes
+    uint64_t work_ = 0;          // moves examined and replies looked up by the safeties' proofs
+    uint64_t max_work_ = 0;
 };
 
 Prover::Prover(const Gr1Spec& spec, const Arena& arena, InitSemantics init, const std::vector<uint32_t>& safeties,
@@ -117,6 +123,7 @@ Prover::Prover(const Gr1Spec& spec, const Arena& arena, InitSemantics init, cons
     for (int copy = 0; copy < 2; ++copy)
         for (const auto& v : spec.variables) domains_.push_back({v.lo, v.hi});
     for (const uint32_t v : a_.sys_vars) sys_next_.push_back(n_ + v);
+    max_work_ = kBaseWork + 4 * uint64_t{a_.num_edges()};
     std::vector<uint32_t> env_next;
     for (const uint32_t v : a_.env_vars) env_next.push_back(n_ + v);
     env_moves_.emplace(env_next, compile_part(spec, Part::EnvTrans), domains_);
@@ -317,6 +324,7 @@ bool Prover::reply_into_win(uint32_t m, const std::vector<uint32_t>& active, int
         const uint32_t j = static_cast<uint32_t>((r.hint + i) % sol.count);
         for (size_t k = 0; k < a_.sys_vars.size(); ++k) target[a_.sys_vars[k]] = sol[j][k];
         const std::optional<uint32_t> t = find(target.data());
+        if (++work_ > max_work_) return false;
         if (t && win_.test(*t)) {
             r.hint = j;
             return true;
@@ -384,6 +392,7 @@ bool Prover::escapes(uint32_t cls, uint32_t c) {
         const bool dropped_here = at != active.end() && *at == c;
         if (dropped_here) active.erase(at);
         for (uint32_t m = a_.move_begin[s]; m < a_.move_begin[s + 1]; ++m) {
+            if (++work_ > max_work_) return false;
             bool replied = false;
             for (uint32_t e = a_.edge_begin[m]; e < a_.edge_begin[m + 1] && !replied; ++e)
                 replied = win_.test(a_.edge_target[e]);
@@ -398,7 +407,7 @@ bool Prover::safety(uint32_t c) {
     if (c >= trans_.size()) throw std::out_of_range("critical_guarantees: unknown system safety");
     dropped_ = c;
     check("safety " + std::to_string(c));
-    if (!classes_ok_) return false;
+    if (!classes_ok_ || work_ > max_work_) return false;
     if (a_.pruned && !current_state_part(spec_.part(Part::SysTrans)[c].formula).is_true()) return false;
     uint32_t slot = 0;
     int64_t value = 0;
@@ -413,6 +422,7 @@ bool Prover::safety(uint32_t c) {
     std::vector<size_t> helps;
     for (uint32_t cls = 0; cls < sure_.size(); ++cls) {
         if (by && class_value_[size_t{cls} * proj_.size() + *by] != value) continue;
+        if (++work_ > max_work_) return false;
         helps.clear();
         for (size_t r = 0; r < needs_.size(); ++r)
             if (!met[r] &&
@@ -494,7 +504,8 @@ CriticalProofs critical_guarantees(const Gr1Spec& spec, const Arena& arena, Init
     if (!arena.complete() || !arena.dropped_vars.empty() || arena.num_vars != spec.variables.size()) return out;
     Prover prover(spec, arena, init, candidates.sys_trans, budget);
     out.without_goals = prover.without_goals();
-    for (size_t k = 0; k < candidates.sys_goals.size(); ++k) out.sys_goals[k] = prover.goal(candidates.sys_goals[k]);
+    for (size_t k = 0; k < candidates.sys_goals.size() && k < kGoalsTried; ++k)
+        out.sys_goals[k] = prover.goal(candidates.sys_goals[k]);
     for (size_t k = 0; k < candidates.sys_init.size(); ++k) out.sys_init[k] = prover.initial(candidates.sys_init[k]);
     for (size_t k = 0; k < candidates.sys_trans.size(); ++k) out.sys_trans[k] = prover.safety(candidates.sys_trans[k]);
     return out;

@@ -4,7 +4,9 @@
 // subset of the guarantees: every core keeps it, and a minimization need not check it.
 //
 // The proofs read only the arena of the whole specification and its winning region W
-// (no other arena is built). They are sound and incomplete: "not proved" says nothing.
+// (no other arena is built), within a bounded multiple of the arena's size (a few goals,
+// the safeties' searches capped in moves and look-ups). They are sound and incomplete:
+// "not proved" says nothing.
 // - A goal: the fixpoint on the same arena without that goal (exact); likewise without
 //   any goal.
 // - An initial condition (env-all-sys-exists only): for each initial input without a start
