@@ -113,7 +113,9 @@ bool answers_at_nodes(const Gr1Spec& spec, StateReplies& replies_of, const std::
     std::set<std::pair<Valuation, Valuation>> seen;
     for (const uint32_t q : query.nodes) {
         const CounterNode& node = cs.nodes[q];
-        if (!seen.insert({alike(node.state), node.input}).second) continue;
+        // Per node exactly: two nodes alike modulo `unread` may differ in what the spec's own
+        // arena let the robot answer (a formula outside the rest reads the difference).
+        if (!seen.insert({node.state, node.input}).second) continue;
         const auto replies = replies_of.successors(node.state, node.input);
         if (!replies) return false;
         std::set<Valuation> answered;

@@ -283,6 +283,34 @@ TEST(MinimalCores, ReportedCoresAreMinimalForTheReferenceSolverUnderBothSemantic
     EXPECT_GT(with_init, 0U);  // some core needs a system initial line under env-all-sys-exists
 }
 
+// The same on many more specs, and under the other semantics of each (the shortcuts that
+// spare checks: critical guarantees, the closure checked at its nodes and shrunk modulo
+// unread variables, must not lose a line the core needs): 1,600 explanations.
+TEST(MinimalCores, ReportedCoresStayMinimalOnManyRandomSpecs) {
+    size_t explained = 0;
+    for (const auto& base : unrealizable_cases(800)) {
+        for (const InitSemantics init : {InitSemantics::All, InitSemantics::EnvAllSysExists}) {
+            Gr1Spec spec = base.spec;
+            spec.init = init;
+            const auto groups = guarantee_groups(spec, init);
+            if (groups.empty() || test::reference_solve(spec).realizable(init)) continue;
+            const Explanation e = explain(spec, ExplainOptions{});
+            ASSERT_TRUE(e.explained);
+            ++explained;
+            std::vector<bool> keep = groups_of(groups, e.core);
+            EXPECT_FALSE(reference_realizable(spec, groups, keep)) << e.method << " " << init_semantics_name(init);
+            for (size_t g = 0; g < keep.size(); ++g) {
+                if (!keep[g]) continue;
+                keep[g] = false;
+                EXPECT_TRUE(reference_realizable(spec, groups, keep))
+                    << e.method << " " << init_semantics_name(init) << ": group " << g << " not needed";
+                keep[g] = true;
+            }
+        }
+    }
+    EXPECT_GT(explained, 1200U);
+}
+
 // Explanations from a counterstrategy without the replies into lost states (the default
 // when the spec has current-state guarantees: Counterstrategy::omits_lost_replies): the SAT
 // core is found and verified without falling back, and the minimal core passes both checks
