@@ -103,13 +103,6 @@ std::vector<T> concat(std::vector<T> a, const std::vector<T>& b) {
     return a;
 }
 
-std::vector<SlotDomain> slot_domains(const Gr1Spec& spec) {
-    std::vector<SlotDomain> d;
-    for (int copy = 0; copy < 2; ++copy)
-        for (const auto& v : spec.variables) d.push_back({v.lo, v.hi});
-    return d;
-}
-
 std::vector<uint32_t> shifted(const std::vector<uint32_t>& vars, uint32_t by) {
     std::vector<uint32_t> out;
     for (const uint32_t v : vars) out.push_back(v + by);

@@ -239,4 +239,11 @@ std::optional<CompiledFormula::SlotValues> CompiledFormula::values_node(uint32_t
     return std::nullopt;
 }
 
+std::vector<CompiledFormula> compile_part(const Gr1Spec& spec, Part part) {
+    std::vector<CompiledFormula> out;
+    const auto n = static_cast<uint32_t>(spec.variables.size());
+    for (const auto& c : spec.part(part)) out.emplace_back(c.formula, n);
+    return out;
+}
+
 }  // namespace gr1x

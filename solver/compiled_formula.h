@@ -8,6 +8,7 @@
 
 #include "solver/value_set.h"
 #include "spec/formula.h"
+#include "spec/gr1_spec.h"
 
 namespace gr1x {
 
@@ -67,5 +68,8 @@ private:
     std::vector<Term> terms_;
     std::vector<uint32_t> slots_;
 };
+
+// Each conjunct of `part` of `spec`, compiled, in order.
+std::vector<CompiledFormula> compile_part(const Gr1Spec& spec, Part part);
 
 }  // namespace gr1x

@@ -32,13 +32,6 @@ constexpr uint64_t kBaseWork = uint64_t{1} << 20;
 
 struct Abandoned {};  // an enumeration of replies took too long
 
-std::vector<CompiledFormula> compile_part(const Gr1Spec& spec, Part part) {
-    std::vector<CompiledFormula> out;
-    const auto n = static_cast<uint32_t>(spec.variables.size());
-    for (const auto& c : spec.part(part)) out.emplace_back(c.formula, n);
-    return out;
-}
-
 class Prover {
 public:
     Prover(const Gr1Spec& spec, const Arena& arena, InitSemantics init, const std::vector<uint32_t>& safeties,
@@ -120,8 +113,7 @@ Prover::Prover(const Gr1Spec& spec, const Arena& arena, InitSemantics init, cons
         return std::lexicographical_compare(p + size_t{x} * w, p + size_t{x + 1} * w, p + size_t{y} * w,
                                             p + size_t{y + 1} * w);
     });
-    for (int copy = 0; copy < 2; ++copy)
-        for (const auto& v : spec.variables) domains_.push_back({v.lo, v.hi});
+    domains_ = slot_domains(spec);
     for (const uint32_t v : a_.sys_vars) sys_next_.push_back(n_ + v);
     max_work_ = kBaseWork + 4 * uint64_t{a_.num_edges()};
     std::vector<uint32_t> env_next;

@@ -24,17 +24,14 @@
 #include <vector>
 
 #include "solver/arena.h"
+#include "solver/labelled_arena.h"
 #include "solver/resource_budget.h"
 #include "spec/gr1_spec.h"
 
 namespace gr1x {
 
-// Conjuncts of the specification, by index within their part.
-struct CriticalCandidates {
-    std::vector<uint32_t> sys_trans;
-    std::vector<uint32_t> sys_init;
-    std::vector<uint32_t> sys_goals;
-};
+// The conjuncts to try, by index within their part (the guarantees a minimization may drop).
+using CriticalCandidates = DroppableConjuncts;
 
 // Per candidate, in the same order: proved critical.
 struct CriticalProofs {

@@ -6,6 +6,13 @@
 
 namespace gr1x {
 
+std::vector<SlotDomain> slot_domains(const Gr1Spec& spec) {
+    std::vector<SlotDomain> d;
+    for (int copy = 0; copy < 2; ++copy)
+        for (const auto& v : spec.variables) d.push_back({v.lo, v.hi});
+    return d;
+}
+
 namespace {
 uint32_t width(const SlotDomain& d) { return domain_bits(d.lo, d.hi); }
 }  // namespace

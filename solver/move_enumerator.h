@@ -20,6 +20,7 @@
 #include "solver/guard_index.h"
 #include "solver/pod_vector.h"
 #include "solver/value_set.h"
+#include "spec/gr1_spec.h"
 
 namespace gr1x {
 
@@ -27,6 +28,9 @@ struct SlotDomain {
     int32_t lo = 0;
     int32_t hi = 1;
 };
+
+// Every slot's domain for `spec`: its variables' current values, then their next values.
+std::vector<SlotDomain> slot_domains(const Gr1Spec& spec);
 
 class MoveEnumerator {
 public:

@@ -6,17 +6,9 @@ namespace {
 
 std::vector<CompiledFormula> compile(const Gr1Spec& spec, std::initializer_list<Part> parts) {
     std::vector<CompiledFormula> out;
-    const auto n = static_cast<uint32_t>(spec.variables.size());
     for (const Part p : parts)
-        for (const auto& c : spec.part(p)) out.emplace_back(c.formula, n);
+        for (auto& f : compile_part(spec, p)) out.push_back(std::move(f));
     return out;
-}
-
-std::vector<SlotDomain> domains(const Gr1Spec& spec) {
-    std::vector<SlotDomain> d;
-    for (int copy = 0; copy < 2; ++copy)
-        for (const auto& v : spec.variables) d.push_back({v.lo, v.hi});
-    return d;
 }
 
 std::vector<uint32_t> shifted(std::vector<uint32_t> vars, uint32_t by) {
@@ -31,8 +23,8 @@ StateReplies::StateReplies(const Gr1Spec& spec)
       env_vars_(variables_of(spec.variables, Player::Env)),
       sys_vars_(variables_of(spec.variables, Player::Sys)),
       env_trans_(compile(spec, {Part::EnvTrans})),
-      replies_(shifted(sys_vars_, n_), compile(spec, {Part::SysTrans}), domains(spec)),
-      initial_(sys_vars_, compile(spec, {Part::EnvInit, Part::SysInit}), domains(spec)) {}
+      replies_(shifted(sys_vars_, n_), compile(spec, {Part::SysTrans}), slot_domains(spec)),
+      initial_(sys_vars_, compile(spec, {Part::EnvInit, Part::SysInit}), slot_domains(spec)) {}
 
 std::optional<std::vector<Valuation>> StateReplies::successors(const Valuation& state, const Valuation& input) {
     std::vector<int32_t> slots(2 * size_t{n_}, 0);
@@ -40,13 +32,16 @@ std::optional<std::vector<Valuation>> StateReplies::successors(const Valuation& 
     for (const uint32_t v : env_vars_) slots[n_ + v] = input.at(v);
     for (const auto& f : env_trans_)
         if (!f.eval(slots.data())) return std::nullopt;
-    const MoveEnumerator::Solutions sol = replies_.solutions(slots.data());
+    return states(replies_.solutions(slots.data()), input);
+}
+
+std::vector<Valuation> StateReplies::states(const MoveEnumerator::Solutions& sol, const Valuation& input) const {
     std::vector<Valuation> out;
     for (uint32_t j = 0; j < sol.count; ++j) {
-        Valuation next(n_, 0);
-        for (const uint32_t v : env_vars_) next[v] = input[v];
-        for (size_t k = 0; k < sys_vars_.size(); ++k) next[sys_vars_[k]] = sol[j][k];
-        out.push_back(std::move(next));
+        Valuation v(n_, 0);
+        for (const uint32_t e : env_vars_) v[e] = input[e];
+        for (size_t k = 0; k < sys_vars_.size(); ++k) v[sys_vars_[k]] = sol[j][k];
+        out.push_back(std::move(v));
     }
     return out;
 }
@@ -54,15 +49,7 @@ std::optional<std::vector<Valuation>> StateReplies::successors(const Valuation& 
 std::vector<Valuation> StateReplies::starts(const Valuation& input) {
     std::vector<int32_t> slots(2 * size_t{n_}, 0);
     for (const uint32_t v : env_vars_) slots[v] = input.at(v);
-    const MoveEnumerator::Solutions sol = initial_.solutions(slots.data());
-    std::vector<Valuation> out;
-    for (uint32_t j = 0; j < sol.count; ++j) {
-        Valuation start(n_, 0);
-        for (const uint32_t v : env_vars_) start[v] = input[v];
-        for (size_t k = 0; k < sys_vars_.size(); ++k) start[sys_vars_[k]] = sol[j][k];
-        out.push_back(std::move(start));
-    }
-    return out;
+    return states(initial_.solutions(slots.data()), input);
 }
 
 }  // namespace gr1x

@@ -25,6 +25,9 @@ public:
     [[nodiscard]] std::vector<Valuation> starts(const Valuation& input);
 
 private:
+    // The states whose environment part is input's and system part a row of `sol`.
+    [[nodiscard]] std::vector<Valuation> states(const MoveEnumerator::Solutions& sol, const Valuation& input) const;
+
     uint32_t n_;
     std::vector<uint32_t> env_vars_, sys_vars_;
     std::vector<CompiledFormula> env_trans_;

@@ -20,19 +20,6 @@ namespace {
 
 using Tuple = std::vector<int32_t>;
 
-std::vector<SlotDomain> slot_domains(const Gr1Spec& spec) {
-    std::vector<SlotDomain> d;
-    for (int copy = 0; copy < 2; ++copy)
-        for (const auto& v : spec.variables) d.push_back({v.lo, v.hi});
-    return d;
-}
-
-std::vector<CompiledFormula> compiled(const Gr1Spec& spec, Part p) {
-    std::vector<CompiledFormula> out;
-    for (const auto& c : spec.part(p)) out.emplace_back(c.formula, static_cast<uint32_t>(spec.variables.size()));
-    return out;
-}
-
 // The system's next slots (assigned by a reply) and the others (known: the state and the
 // environment's next values).
 std::pair<std::vector<uint32_t>, std::vector<uint32_t>> reply_slots(const Gr1Spec& spec) {
@@ -102,7 +89,7 @@ TEST(MoveSearch, RepliesEqualBruteForceOnRandomSpecs) {
         const auto n = static_cast<uint32_t>(spec.variables.size());
         const auto d = slot_domains(spec);
         const auto [assign, known] = reply_slots(spec);
-        const auto conjuncts = compiled(spec, Part::SysTrans);
+        const auto conjuncts = compile_part(spec, Part::SysTrans);
         MoveEnumerator one(assign, conjuncts, d);
         MoveProduct product(assign, conjuncts, d);
         std::map<uint32_t, std::set<Tuple>> by_id;
@@ -176,7 +163,7 @@ TEST(MoveSearch, KeysAreTheSolutionsTermsInVisitOrder) {
         for (const bool radix : {true, false}) {
             const uint32_t words = radix ? 1 : 2;
             const auto terms = key_terms(assign, d, radix);
-            MoveProduct product(assign, compiled(spec, Part::SysTrans), d);
+            MoveProduct product(assign, compile_part(spec, Part::SysTrans), d);
             product.set_key(terms, words);
             const std::vector<uint64_t> base = radix ? std::vector<uint64_t>{3} : std::vector<uint64_t>{5, 1ULL << 63};
             std::vector<int32_t> values(2 * size_t{n}, 0);
@@ -202,14 +189,14 @@ TEST(MoveSearch, AProductSplitsIndependentPartsAndFreeSlots) {
     const auto d = slot_domains(spec);
     const uint32_t n = 6;
     const std::vector<uint32_t> assign{n + 1, n + 2, n + 3, n + 4, n + 5};
-    MoveProduct p(assign, compiled(spec, Part::SysTrans), d);
+    MoveProduct p(assign, compile_part(spec, Part::SysTrans), d);
     EXPECT_EQ(p.parts(), 3U);  // {a, b}, {c, d}, {f}; the condition !e | e' is not a part
     for (int e = 0; e <= 1; ++e)
         for (int e2 = 0; e2 <= 1; ++e2) {
             std::vector<int32_t> values(2 * n, 0);
             values[0] = e;
             values[n] = e2;
-            const auto expected = brute_force(assign, compiled(spec, Part::SysTrans), d, values);
+            const auto expected = brute_force(assign, compile_part(spec, Part::SysTrans), d, values);
             EXPECT_EQ(visited(p, assign, values), expected) << e << e2;
             EXPECT_EQ(expected.empty(), e == 1 && e2 == 0);
         }
@@ -224,7 +211,7 @@ TEST(MoveSearch, DomainsThatEndAtInt32MaxAreEnumeratedWithoutOverflow) {
     const std::vector<uint32_t> assign{4, 5};
     std::vector<int32_t> values(6, 0);
     values[1] = values[2] = 2147483646;
-    MoveEnumerator one(assign, compiled(spec, Part::SysTrans), d);
+    MoveEnumerator one(assign, compile_part(spec, Part::SysTrans), d);
     EXPECT_EQ(one.solutions(values.data()).count, 4U);
     MoveProduct free_slots(assign, {}, d);
     EXPECT_EQ(visited(free_slots, assign, values).size(), 4U);
@@ -240,7 +227,7 @@ TEST(MoveSearch, DomainsThatEndAtInt32MaxAreEnumeratedWithoutOverflow) {
 TEST(MoveSearch, ACacheThatNeverHitsSwitchesOffAndStaysCorrect) {
     const Gr1Spec spec = slugs::parse_structuredslugs(
         "[INPUT]\nx:0...99999\n[OUTPUT]\ny:0...99999\n[SYS_TRANS]\ny' = x'\n", "distinct.structuredslugs");
-    MoveEnumerator one({3}, compiled(spec, Part::SysTrans), slot_domains(spec));
+    MoveEnumerator one({3}, compile_part(spec, Part::SysTrans), slot_domains(spec));
     std::vector<int32_t> values(4, 0);
     uint32_t cached = 0;
     for (int32_t k = 0; k < 70'000; ++k) {
@@ -255,7 +242,7 @@ TEST(MoveSearch, ACacheThatNeverHitsSwitchesOffAndStaysCorrect) {
     values[2] = 5;
     EXPECT_EQ(one.solutions(values.data()).id, 0U);
     // The same through a product's keys, whose rows' keys are cached by solution id.
-    MoveProduct p({3}, compiled(spec, Part::SysTrans), slot_domains(spec));
+    MoveProduct p({3}, compile_part(spec, Part::SysTrans), slot_domains(spec));
     p.set_key({{3, 0, 10, 0}}, 1);
     const uint64_t base = 1;
     for (int32_t k = 0; k < 70'000; ++k) {
@@ -271,7 +258,7 @@ TEST(MoveSearch, ACacheThatNeverHitsSwitchesOffAndStaysCorrect) {
 TEST(MoveSearch, APollThatThrowsStopsTheSearch) {
     const Gr1Spec spec = slugs::parse_structuredslugs(
         "[INPUT]\ne\n[OUTPUT]\nx:0...1000000\ny:0...10\n[SYS_TRANS]\nx' + y' >= 0\n", "big.structuredslugs");
-    MoveEnumerator one({3, 4}, compiled(spec, Part::SysTrans), slot_domains(spec));
+    MoveEnumerator one({3, 4}, compile_part(spec, Part::SysTrans), slot_domains(spec));
     uint32_t polls = 0;
     one.set_poll([&] {
         if (++polls == 3) throw ResourceLimit("stop");
