@@ -38,6 +38,10 @@ public:
            const ResourceBudget* budget);
     [[nodiscard]] bool goal(uint32_t g) const;
     [[nodiscard]] bool without_goals() const;
+    // What the spec's fixpoint cost (attractor passes times the arena's size): each goal's
+    // proof costs about as much.
+    [[nodiscard]] uint64_t fixpoint_work() const { return fixpoint_work_; }
+    [[nodiscard]] uint64_t max_work() const { return max_work_; }
     [[nodiscard]] bool initial(uint32_t c) const;
     [[nodiscard]] bool safety(uint32_t c);
 
@@ -91,6 +95,7 @@ private:
     uint64_t tables_bytes_ = 0;  // the index and the classes
     uint64_t work_ = 0;          // moves examined and replies looked up by the safeties' proofs
     uint64_t max_work_ = 0;
+    uint64_t fixpoint_work_ = 0;
 };
 
 Prover::Prover(const Gr1Spec& spec, const Arena& arena, InitSemantics init, const std::vector<uint32_t>& safeties,
@@ -103,7 +108,9 @@ Prover::Prover(const Gr1Spec& spec, const Arena& arena, InitSemantics init, cons
       trans_(compile_part(spec, Part::SysTrans)) {
     SysFixpointOptions fo;
     fo.budget = budget;
-    win_ = solve_sys_fixpoint(a_, fo).winning;
+    const SysFixpoint fp = solve_sys_fixpoint(a_, fo);
+    win_ = fp.winning;
+    fixpoint_work_ = fp.attractor_passes * (uint64_t{a_.num_edges()} + a_.num_states());
     for (uint32_t k = 0; k < trans_.size(); ++k) guards_.add(k, trans_[k], [&](uint32_t slot) { return slot < n_; });
     by_packed_.resize(a_.num_states());
     for (uint32_t s = 0; s < a_.num_states(); ++s) by_packed_[s] = s;
@@ -496,8 +503,14 @@ CriticalProofs critical_guarantees(const Gr1Spec& spec, const Arena& arena, Init
     if (!arena.complete() || !arena.dropped_vars.empty() || arena.num_vars != spec.variables.size()) return out;
     Prover prover(spec, arena, init, candidates.sys_trans, budget);
     out.without_goals = prover.without_goals();
-    for (size_t k = 0; k < candidates.sys_goals.size() && k < kGoalsTried; ++k)
+    // Goals while their fixpoints stay within the safeties' budget (a spec whose fixpoint
+    // takes many passes gets none: its checks are cheaper than its proofs would be).
+    uint64_t spent = 0;
+    for (size_t k = 0; k < candidates.sys_goals.size() && k < kGoalsTried; ++k) {
+        spent += prover.fixpoint_work();
+        if (spent > prover.max_work()) break;
         out.sys_goals[k] = prover.goal(candidates.sys_goals[k]);
+    }
     for (size_t k = 0; k < candidates.sys_init.size(); ++k) out.sys_init[k] = prover.initial(candidates.sys_init[k]);
     for (size_t k = 0; k < candidates.sys_trans.size(); ++k) out.sys_trans[k] = prover.safety(candidates.sys_trans[k]);
     return out;
