@@ -180,7 +180,7 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
     so.counterstrategy_without_lost_replies = options.unroll == UnrollMethod::Closure;
     so.keep_arena = true;
     e.result = solve_for_explanation(spec, so, &budget);
-    const std::optional<Arena> arena = std::move(e.result.arena);
+    std::optional<Arena> arena = std::move(e.result.arena);
     e.result.arena.reset();
     if (e.result.realizable) return e;
     const InitSemantics init = options.solve.init.value_or(spec.init);
@@ -194,6 +194,7 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
     oracle.record(all, false);
     auto t0 = std::chrono::steady_clock::now();
     if (arena) prove_critical(spec, *arena, init, oracle, budget);
+    arena.reset();  // the checks below build their own
     e.stats.critical_seconds = seconds_since(t0);
     for (size_t g = 0; g < oracle.groups().size(); ++g) e.stats.critical_guarantees += oracle.critical(g) ? 1 : 0;
     t0 = std::chrono::steady_clock::now();
