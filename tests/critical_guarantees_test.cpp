@@ -26,7 +26,7 @@ Conjunct conjunct(Formula f, Part part) {
 }
 
 // env d0, d1; sys r in 0..R-1, b. Adjacency sentences `r = k -> r' in N(k)`, doors
-// `d' -> !(r' = j)`, sometimes `b' <-> d0'`, goals over regions.
+// `d' -> !(r' = j)`, `d1 = 1 -> !(r' = j)` (and `d1 = 0 -> ...`), sometimes `b' <-> d0'`, goals over regions.
 Gr1Spec map_spec(uint64_t seed, InitSemantics init) {
     std::mt19937 rng(static_cast<uint32_t>(seed));
     auto coin = [&](int percent) { return static_cast<int>(rng() % 100) < percent; };
@@ -69,6 +69,14 @@ Gr1Spec map_spec(uint64_t seed, InitSemantics init) {
         }
     if (coin(40))
         s.part(Part::SysTrans).push_back(conjunct(Formula::iff(Formula::atom(bn), Formula::atom(d0n)), Part::SysTrans));
+    if (coin(40)) {  // guarded by an environment value: it applies at part of each class
+        const auto j = static_cast<int32_t>(rng() % static_cast<uint32_t>(regions));
+        s.part(Part::SysTrans)
+            .push_back(conjunct(Formula::implies(Formula::equals(d1, 1), !Formula::equals(rn, j)), Part::SysTrans));
+        if (coin(50))  // and the other half: region j is closed either way, by two sentences
+            s.part(Part::SysTrans)
+                .push_back(conjunct(Formula::implies(Formula::equals(d1, 0), !Formula::equals(rn, j)), Part::SysTrans));
+    }
     if (coin(20))
         s.part(Part::SysTrans)
             .push_back(conjunct((!Formula::equals(r, regions - 1)) | Formula::atom(b), Part::SysTrans));
