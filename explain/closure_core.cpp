@@ -141,15 +141,6 @@ std::vector<uint32_t> unread_in_game(const Gr1Spec& spec) {
     return out;
 }
 
-// The indices, in `part`, of the groups `keep` keeps there (ascending).
-std::vector<uint32_t> kept_of_part(const std::vector<GuaranteeRef>& groups, const std::vector<bool>& keep, Part part) {
-    std::vector<uint32_t> out;
-    for (size_t g = 0; g < groups.size(); ++g)
-        if (keep[g] && groups[g].part == part) out.push_back(groups[g].index);
-    std::sort(out.begin(), out.end());
-    return out;
-}
-
 constexpr uint32_t kClosureShrinks = 64;  // members tried for removal by the closure check
 
 // Drops, in turn, the members of `core` that are not critical and without which the
@@ -169,16 +160,17 @@ CoreSet shrink_closed(const Gr1Spec& spec, const Counterstrategy& cs, const enco
         ++tries;
         const Gr1Spec restricted = restrict_guarantees(spec, oracle.groups(), oracle.with_idle(keep));
         StateReplies replies(restricted);
-        if (answers_at_nodes(spec, replies, kept_of_part(oracle.groups(), keep, Part::SysTrans), cs, query,
+        if (answers_at_nodes(spec, replies, core_of(oracle.groups(), keep).safety, cs, query,
                              unread_in_game(restricted))) {
             oracle.record(keep, false);
         } else {
             keep[g] = true;
         }
     }
-    core.safety = kept_of_part(oracle.groups(), keep, Part::SysTrans);
-    core.init = kept_of_part(oracle.groups(), keep, Part::SysInit);
-    return core;
+    const CoreSet kept = core_of(oracle.groups(), keep);
+    core.safety = kept.safety;
+    core.init = kept.init;
+    return core;  // its goals as the closure found them
 }
 
 }  // namespace

@@ -25,6 +25,13 @@ CoreSet core_of(const std::vector<GuaranteeRef>& groups) {
     return c;
 }
 
+CoreSet core_of(const std::vector<GuaranteeRef>& groups, const std::vector<bool>& keep) {
+    std::vector<GuaranteeRef> kept;
+    for (size_t g = 0; g < groups.size(); ++g)
+        if (keep[g]) kept.push_back(groups[g]);
+    return core_of(kept);
+}
+
 std::vector<uint32_t> user_initial_conditions(const Gr1Spec& spec) {
     std::vector<uint32_t> out;
     for (uint32_t k = 0; k < spec.part(Part::SysInit).size(); ++k)

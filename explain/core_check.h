@@ -12,6 +12,8 @@ namespace gr1x {
 std::vector<bool> keep_vector(const std::vector<GuaranteeRef>& groups, const CoreSet& core);
 // The core made of `groups`.
 CoreSet core_of(const std::vector<GuaranteeRef>& groups);
+// The core made of the groups that `keep` keeps (keep_vector's inverse).
+CoreSet core_of(const std::vector<GuaranteeRef>& groups, const std::vector<bool>& keep);
 // Every SysInit conjunct of origin User, by index: under env-all-sys-exists the starting
 // core of a method that does not look at the initial conditions (the unrollings).
 std::vector<uint32_t> user_initial_conditions(const Gr1Spec& spec);

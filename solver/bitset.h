@@ -42,6 +42,7 @@ public:
         for (const uint64_t w : words_) c += static_cast<uint64_t>(std::popcount(w));
         return c;
     }
+    [[nodiscard]] bool all() const { return count() == size(); }
     [[nodiscard]] bool none() const {
         for (const uint64_t w : words_)
             if (w != 0) return false;

@@ -1,7 +1,6 @@
 #include "solver/critical_guarantees.h"
 
 #include <algorithm>
-#include <limits>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -12,6 +11,7 @@
 #include "solver/guard_index.h"
 #include "solver/lost_states.h"
 #include "solver/move_enumerator.h"
+#include "solver/state_index.h"
 #include "solver/sys_fixpoint.h"
 
 namespace gr1x {
@@ -53,10 +53,17 @@ private:
     void make_classes(const std::vector<uint32_t>& safeties);
     void make_needs();
     [[nodiscard]] bool escapes(uint32_t cls, uint32_t c);
-    [[nodiscard]] bool reply_into_win(uint32_t m, const std::vector<uint32_t>& active, int32_t* slots);
+    [[nodiscard]] bool reply_into_win(uint32_t m, uint32_t c, const std::vector<uint32_t>& active, int32_t* slots);
     [[nodiscard]] bool wins_in_one(const std::vector<int32_t>& state, uint32_t c);
-    [[nodiscard]] std::vector<int32_t> replies(const std::vector<uint32_t>& active, int32_t* slots, bool& complete);
-    [[nodiscard]] std::optional<uint32_t> find(const int32_t* values) const;
+    // The conjuncts that can fail at `slots` (current values), ascending, less c; `has_c`:
+    // c was among them.
+    [[nodiscard]] std::vector<uint32_t> active_at(const int32_t* slots, uint32_t c, bool& has_c) const;
+    // en.solutions(slots) within kPollsPerEnumeration polls; false when abandoned.
+    [[nodiscard]] bool enumerate(MoveEnumerator& en, int32_t* slots, MoveEnumerator::Solutions& out);
+    [[nodiscard]] bool in_win(const std::vector<int32_t>& values) const {
+        const std::optional<uint32_t> t = index_.find(a_, values.data());
+        return t && win_.test(*t);
+    }
     Replies& enumerator(const std::vector<uint32_t>& active);
     // Checks the limits with what the proofs hold beside the arena (its indices, the
     // classes, the reply enumerators' caches).
@@ -75,7 +82,7 @@ private:
     Bitset win_;
     std::vector<CompiledFormula> trans_;
     GuardIndex guards_;                                 // trans_ by their guards over the current state
-    std::vector<uint32_t> by_packed_;                   // state ids sorted by packed valuation
+    StateIndex index_;                                  // the arena's states by valuation
     std::vector<SlotDomain> domains_;                   // every slot's
     std::vector<uint32_t> sys_next_;                    // the slots a reply assigns
     std::vector<uint32_t> proj_;                        // the system variables that classes agree on
@@ -91,7 +98,6 @@ private:
     std::map<std::vector<uint32_t>, Replies> enumerators_;
     std::optional<MoveEnumerator> env_moves_;  // the environment's next values under rho_e
     uint32_t polls_ = 0;
-    uint32_t dropped_ = 0;       // the safety being tried
     uint64_t tables_bytes_ = 0;  // the index and the classes
     uint64_t work_ = 0;          // moves examined and replies looked up by the safeties' proofs
     uint64_t max_work_ = 0;
@@ -112,14 +118,7 @@ Prover::Prover(const Gr1Spec& spec, const Arena& arena, InitSemantics init, cons
     win_ = fp.winning;
     fixpoint_work_ = fp.attractor_passes * (uint64_t{a_.num_edges()} + a_.num_states());
     for (uint32_t k = 0; k < trans_.size(); ++k) guards_.add(k, trans_[k], [&](uint32_t slot) { return slot < n_; });
-    by_packed_.resize(a_.num_states());
-    for (uint32_t s = 0; s < a_.num_states(); ++s) by_packed_[s] = s;
-    const uint32_t w = a_.codec.words();
-    std::sort(by_packed_.begin(), by_packed_.end(), [&](uint32_t x, uint32_t y) {
-        const uint64_t* p = a_.packed.data();
-        return std::lexicographical_compare(p + size_t{x} * w, p + size_t{x + 1} * w, p + size_t{y} * w,
-                                            p + size_t{y + 1} * w);
-    });
+    index_ = StateIndex(a_);
     domains_ = slot_domains(spec);
     for (const uint32_t v : a_.sys_vars) sys_next_.push_back(n_ + v);
     max_work_ = kBaseWork + 4 * uint64_t{a_.num_edges()};
@@ -130,18 +129,6 @@ Prover::Prover(const Gr1Spec& spec, const Arena& arena, InitSemantics init, cons
         if (++polls_ > kPollsPerEnumeration) throw Abandoned{};
     });
     make_classes(safeties);
-}
-
-std::optional<uint32_t> Prover::find(const int32_t* values) const {
-    const uint32_t w = a_.codec.words();
-    std::vector<uint64_t> key(w, 0);
-    a_.codec.pack(values, key.data());
-    const uint64_t* p = a_.packed.data();
-    const auto it = std::lower_bound(by_packed_.begin(), by_packed_.end(), key, [&](uint32_t s, const auto& k) {
-        return std::lexicographical_compare(p + size_t{s} * w, p + size_t{s + 1} * w, k.begin(), k.end());
-    });
-    if (it == by_packed_.end() || !std::equal(key.begin(), key.end(), p + size_t{*it} * w)) return std::nullopt;
-    return *it;
 }
 
 /*----------------------------------------------------------------------------------------
@@ -161,7 +148,7 @@ void Prover::make_classes(const std::vector<uint32_t>& safeties) {
     proj_.erase(std::unique(proj_.begin(), proj_.end()), proj_.end());
     uint64_t radix = 1;
     for (const uint32_t v : proj_) {
-        const auto size = static_cast<uint64_t>(int64_t{spec_.variables[v].hi} - spec_.variables[v].lo + 1);
+        const uint64_t size = spec_.variables[v].domain_size();
         if (radix > (uint64_t{1} << 62) / size) return;
         radix *= size;
     }
@@ -173,7 +160,7 @@ void Prover::make_classes(const std::vector<uint32_t>& safeties) {
         a_.codec.unpack(a_.packed.data() + size_t{s} * a_.codec.words(), values.data());
         uint64_t key = 0;
         for (const uint32_t v : proj_)
-            key = key * static_cast<uint64_t>(int64_t{spec_.variables[v].hi} - spec_.variables[v].lo + 1) +
+            key = key * spec_.variables[v].domain_size() +
                   static_cast<uint64_t>(int64_t{values[v]} - spec_.variables[v].lo);
         const auto [it, added] = id.emplace(key, static_cast<uint32_t>(id.size()));
         if (added)
@@ -214,7 +201,7 @@ void Prover::make_classes(const std::vector<uint32_t>& safeties) {
         }
         if ((k & 0xff) == 0) check("after " + std::to_string(k) + " classes of states");
     }
-    tables_bytes_ = 4 * (uint64_t{by_packed_.capacity()} + class_of_.capacity() + class_states_.capacity());
+    tables_bytes_ = index_.bytes() + 4 * (uint64_t{class_of_.capacity()} + class_states_.capacity());
     for (const auto& t : sure_) tables_bytes_ += 24 + 4 * uint64_t{t.capacity()};
     make_needs();
 }
@@ -283,36 +270,40 @@ Prover::Replies& Prover::enumerator(const std::vector<uint32_t>& active) {
     return r;
 }
 
-// The system's next values (sys_vars order, one row each) allowed under `active` at
-// `slots` (current values and the environment's next ones); `complete` false when the
-// enumeration was abandoned.
-std::vector<int32_t> Prover::replies(const std::vector<uint32_t>& active, int32_t* slots, bool& complete) {
-    MoveEnumerator& en = enumerator(active).enumerator;
+bool Prover::enumerate(MoveEnumerator& en, int32_t* slots, MoveEnumerator::Solutions& out) {
     polls_ = 0;
     try {
-        const MoveEnumerator::Solutions sol = en.solutions(slots);
-        complete = true;
-        return {sol.data, sol.data + size_t{sol.count} * sol.width};
+        out = en.solutions(slots);
+        return true;
     } catch (const Abandoned&) {
-        enumerators_.erase(active);
-        complete = false;
-        return {};
+        return false;
     }
 }
 
+std::vector<uint32_t> Prover::active_at(const int32_t* slots, uint32_t c, bool& has_c) const {
+    std::vector<uint32_t> out;
+    has_c = false;
+    guards_.for_each(slots, [&](uint32_t k) {
+        if (k == c)
+            has_c = true;
+        else
+            out.push_back(k);
+        return true;
+    });
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
 // Does move m (slots: the state's current values) have a reply into W under `active`, the
-// conjuncts that can fail at the state less the one dropped? A reply to a state outside
-// the arena (only the dropped safety forbade reaching it) counts when that state has, under
-// every environment move, a reply into W.
-bool Prover::reply_into_win(uint32_t m, const std::vector<uint32_t>& active, int32_t* slots) {
+// conjuncts that can fail at the state less c? A reply to a state outside the arena (only
+// c forbade reaching it) counts when that state has, under every environment move, a
+// reply into W.
+bool Prover::reply_into_win(uint32_t m, uint32_t c, const std::vector<uint32_t>& active, int32_t* slots) {
     const size_t width = a_.env_vars.size();
     for (size_t k = 0; k < width; ++k) slots[n_ + a_.env_vars[k]] = a_.inputs[size_t{a_.move_input[m]} * width + k];
     Replies& r = enumerator(active);
     MoveEnumerator::Solutions sol;
-    polls_ = 0;
-    try {
-        sol = r.enumerator.solutions(slots);
-    } catch (const Abandoned&) {
+    if (!enumerate(r.enumerator, slots, sol)) {
         enumerators_.erase(active);
         return false;
     }
@@ -322,7 +313,7 @@ bool Prover::reply_into_win(uint32_t m, const std::vector<uint32_t>& active, int
     for (uint32_t i = 0; i < sol.count; ++i) {
         const uint32_t j = static_cast<uint32_t>((r.hint + i) % sol.count);
         for (size_t k = 0; k < a_.sys_vars.size(); ++k) target[a_.sys_vars[k]] = sol[j][k];
-        const std::optional<uint32_t> t = find(target.data());
+        const std::optional<uint32_t> t = index_.find(a_, target.data());
         if (++work_ > max_work_) return false;
         if (t && win_.test(*t)) {
             r.hint = j;
@@ -330,8 +321,8 @@ bool Prover::reply_into_win(uint32_t m, const std::vector<uint32_t>& active, int
         }
         if (!t && outside.size() < kOutsideTargets) outside.push_back(target);
     }
-    // wins_in_one enumerates again (sol is then stale).
-    return std::any_of(outside.begin(), outside.end(), [&](const auto& v) { return wins_in_one(v, dropped_); });
+    // wins_in_one enumerates again (sol and r are then stale).
+    return std::any_of(outside.begin(), outside.end(), [&](const auto& v) { return wins_in_one(v, c); });
 }
 
 // Does the system, at `state` (a valuation outside the arena), have under every environment
@@ -339,34 +330,27 @@ bool Prover::reply_into_win(uint32_t m, const std::vector<uint32_t>& active, int
 bool Prover::wins_in_one(const std::vector<int32_t>& state, uint32_t c) {
     std::vector<int32_t> slots(2 * size_t{n_}, 0);
     std::copy(state.begin(), state.end(), slots.begin());
-    std::vector<uint32_t> active;
-    guards_.for_each(slots.data(), [&](uint32_t k) {
-        if (k != c) active.push_back(k);
-        return true;
-    });
-    std::sort(active.begin(), active.end());
-    std::vector<int32_t> inputs;
-    uint32_t count = 0;  // environment moves (none: it cannot move, the system wins)
-    polls_ = 0;
-    try {
-        const MoveEnumerator::Solutions sol = env_moves_->solutions(slots.data());
-        if (sol.count > kOutsideInputs) return false;
-        count = sol.count;
-        inputs.assign(sol.data, sol.data + size_t{sol.count} * sol.width);
-    } catch (const Abandoned&) {
-        return false;
-    }
-    const size_t env = a_.env_vars.size(), sys = a_.sys_vars.size();
+    bool has_c = false;
+    const std::vector<uint32_t> active = active_at(slots.data(), c, has_c);
+    // The environment's moves there (none: it cannot move, the system wins); their list
+    // stays valid below, where only the replies' enumerator runs.
+    MoveEnumerator::Solutions inputs;
+    if (!enumerate(*env_moves_, slots.data(), inputs) || inputs.count > kOutsideInputs) return false;
+    Replies& r = enumerator(active);
+    const size_t sys = a_.sys_vars.size();
     std::vector<int32_t> target(n_);
-    for (uint32_t i = 0; i < count; ++i) {
-        for (size_t k = 0; k < env; ++k) slots[n_ + a_.env_vars[k]] = target[a_.env_vars[k]] = inputs[i * env + k];
-        bool complete = false;
-        const std::vector<int32_t> rows = replies(active, slots.data(), complete);
+    for (uint32_t i = 0; i < inputs.count; ++i) {
+        for (size_t k = 0; k < a_.env_vars.size(); ++k)
+            slots[n_ + a_.env_vars[k]] = target[a_.env_vars[k]] = inputs[i][k];
+        MoveEnumerator::Solutions sol;
+        if (!enumerate(r.enumerator, slots.data(), sol)) {
+            enumerators_.erase(active);
+            return false;
+        }
         bool replied = false;
-        for (size_t j = 0; sys > 0 && j < rows.size() / sys && !replied; ++j) {
-            for (size_t k = 0; k < sys; ++k) target[a_.sys_vars[k]] = rows[j * sys + k];
-            const std::optional<uint32_t> t = find(target.data());
-            replied = t && win_.test(*t);
+        for (uint32_t j = 0; sys > 0 && j < sol.count && !replied; ++j) {
+            for (size_t k = 0; k < sys; ++k) target[a_.sys_vars[k]] = sol[j][k];
+            replied = in_win(target);
         }
         if (!replied) return false;
     }
@@ -377,26 +361,18 @@ bool Prover::wins_in_one(const std::vector<int32_t>& state, uint32_t c) {
 // safety c is dropped?
 bool Prover::escapes(uint32_t cls, uint32_t c) {
     std::vector<int32_t> slots(2 * size_t{n_}, 0);
-    std::vector<uint32_t> active;
     for (uint32_t i = class_begin_[cls]; i < class_begin_[cls + 1]; ++i) {
         const uint32_t s = class_states_[i];
         a_.codec.unpack(a_.packed.data() + size_t{s} * a_.codec.words(), slots.data());
-        active.clear();
-        guards_.for_each(slots.data(), [&](uint32_t k) {
-            active.push_back(k);
-            return true;
-        });
-        std::sort(active.begin(), active.end());
-        const auto at = std::lower_bound(active.begin(), active.end(), c);
-        const bool dropped_here = at != active.end() && *at == c;
-        if (dropped_here) active.erase(at);
+        bool dropped_here = false;
+        const std::vector<uint32_t> active = active_at(slots.data(), c, dropped_here);
         for (uint32_t m = a_.move_begin[s]; m < a_.move_begin[s + 1]; ++m) {
             if (++work_ > max_work_) return false;
             bool replied = false;
             for (uint32_t e = a_.edge_begin[m]; e < a_.edge_begin[m + 1] && !replied; ++e)
                 replied = win_.test(a_.edge_target[e]);
             if (replied) continue;
-            if (!dropped_here || !reply_into_win(m, active, slots.data())) return false;
+            if (!dropped_here || !reply_into_win(m, c, active, slots.data())) return false;
         }
     }
     return true;
@@ -404,7 +380,6 @@ bool Prover::escapes(uint32_t cls, uint32_t c) {
 
 bool Prover::safety(uint32_t c) {
     if (c >= trans_.size()) throw std::out_of_range("critical_guarantees: unknown system safety");
-    dropped_ = c;
     check("safety " + std::to_string(c));
     if (!classes_ok_ || work_ > max_work_) return false;
     if (a_.pruned && !current_state_part(spec_.part(Part::SysTrans)[c].formula).is_true()) return false;

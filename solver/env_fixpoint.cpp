@@ -21,7 +21,7 @@ public:
         count_.resize(a.num_moves());
         dead_ = Bitset(a.num_moves());
         queue_.resize(n);
-        one_true_env_goal_ = a.env_goals.size() == 1 && a.env_goals[0].count() == a.num_edges();
+        one_true_env_goal_ = a.env_goals.size() == 1 && a.env_goals[0].all();
     }
 
     EnvFixpoint run() {

@@ -38,10 +38,6 @@ void check_size(const std::vector<bool>& keep, size_t n) {
 
 constexpr uint32_t kNone = LabelledArena::kNoState;
 
-bool packed_less(const uint64_t* a, const uint64_t* b, uint32_t words) {
-    return std::lexicographical_compare(a, a + words, b, b + words);
-}
-
 // `bits` over old ids, re-indexed to the kept ids `kept` (old ids, ascending).
 Bitset reindex(const Bitset& bits, const std::vector<uint32_t>& kept) {
     Bitset out(static_cast<uint32_t>(kept.size()));
@@ -73,12 +69,7 @@ LabelledArena::LabelledArena(const Gr1Spec& spec, DroppableConjuncts droppable, 
     ResourceBudget budget = outer != nullptr ? outer->within(options.limits.max_states, options.limits.max_memory_bytes)
                                              : ResourceBudget(options.limits);
     base_ = build_arena(without(spec, droppable_), options, budget);
-    by_valuation_.resize(base_.num_states());
-    for (uint32_t s = 0; s < base_.num_states(); ++s) by_valuation_[s] = s;
-    const uint32_t words = base_.codec.words();
-    std::sort(by_valuation_.begin(), by_valuation_.end(), [&](uint32_t a, uint32_t b) {
-        return packed_less(base_.packed.data() + size_t{a} * words, base_.packed.data() + size_t{b} * words, words);
-    });
+    by_valuation_ = StateIndex(base_);
     label_initial_states(init);
     label_edges(trans, budget);
     index_labels(static_cast<uint32_t>(trans.size()));
@@ -111,7 +102,7 @@ void LabelledArena::label_edges(const std::vector<CompiledFormula>& trans, const
     std::vector<std::pair<uint32_t, uint32_t>> pairs;  // (edge, safety) violations of one state
     std::vector<uint32_t> open;                        // safeties that depend on the move
     label_begin_.assign(size_t{b.num_edges()} + 1, 0);
-    const uint64_t base_bytes = by_valuation_.capacity() * 4 + label_begin_.bytes();  // beside the held arena
+    const uint64_t base_bytes = by_valuation_.bytes() + label_begin_.bytes();  // beside the held arena
     for (uint32_t s = 0; s < b.num_states(); ++s) {
         const uint32_t e0 = b.edge_begin[b.move_begin[s]];
         const uint32_t e1 = b.edge_begin[b.move_begin[s + 1]];
@@ -166,17 +157,8 @@ void LabelledArena::index_labels(uint32_t num_conjuncts) {
 }
 
 std::optional<uint32_t> LabelledArena::find_state(const Valuation& v) const {
-    const uint32_t words = base_.codec.words();
-    std::vector<uint64_t> key(words, 0);
     if (v.size() != base_.num_vars) return std::nullopt;
-    base_.codec.pack(v.data(), key.data());
-    const uint64_t* packed = base_.packed.data();
-    const auto it = std::lower_bound(by_valuation_.begin(), by_valuation_.end(), key, [&](uint32_t s, const auto& k) {
-        return packed_less(packed + size_t{s} * words, k.data(), words);
-    });
-    if (it == by_valuation_.end() || !std::equal(key.begin(), key.end(), packed + size_t{*it} * words))
-        return std::nullopt;
-    return *it;
+    return by_valuation_.find(base_, v.data());
 }
 
 bool LabelledArena::allowed(const std::vector<bool>& keep, uint32_t edge) const {
@@ -360,8 +342,8 @@ Arena LabelledArena::filtered(const KeptConjuncts& keep, bool with_states, std::
 }
 
 uint64_t LabelledArena::bytes() const {
-    return base_.bytes() + by_valuation_.capacity() * 4 + label_begin_.bytes() + labels_.bytes() +
-           violator_begin_.bytes() + violators_.bytes() + free_begin_.bytes() + free_edges_.bytes() +
+    return base_.bytes() + by_valuation_.bytes() + label_begin_.bytes() + labels_.bytes() + violator_begin_.bytes() +
+           violators_.bytes() + free_begin_.bytes() + free_edges_.bytes() +
            init_satisfies_.size() * Bitset(base_.num_states()).bytes();
 }
 

@@ -17,6 +17,7 @@
 #include "solver/bitset.h"
 #include "solver/compiled_formula.h"
 #include "solver/pod_vector.h"
+#include "solver/state_index.h"
 #include "spec/gr1_spec.h"
 
 namespace gr1x {
@@ -104,7 +105,7 @@ private:
 
     DroppableConjuncts droppable_;
     Arena base_;
-    std::vector<uint32_t> by_valuation_;  // state ids sorted by their packed valuation
+    StateIndex by_valuation_;  // base_'s states by valuation
     // Per edge of base_, the droppable safeties (indices into droppable_.sys_trans) it
     // violates: CSR; per droppable safety the edges violating it, ascending: CSR; per move,
     // its edges violating none, ascending: CSR.

@@ -22,7 +22,7 @@ public:
         count_.resize(a.num_moves());
         queue_.resize(n);
         state_count_.resize(n);
-        env_goal_true_ = env_goals.size() == 1 && env_goals[0].count() == env_goals[0].size();
+        env_goal_true_ = env_goals.size() == 1 && env_goals[0].all();
     }
 
     // Chaotic (Gauss-Seidel) iteration of nu Z: Z := Z & muY_j(Z) for j = 0, 1, ... in
