@@ -1,7 +1,6 @@
 #include "encoder/mus.h"
 
 #include <algorithm>
-#include <set>
 #include <stdexcept>
 
 #include "encoder/sat.h"
@@ -29,6 +28,7 @@ public:
           charge_(budget),
           in_work_(cnf.groups().size(), 0),
           critical_(cnf.groups().size(), 0),
+          given_(cnf.groups().size(), 0),
           fixed_(cnf.num_vars() + 1, 0),
           levels_(removal_levels(cnf, options.order)),
           group_of_selector_(cnf.num_vars() + 1, kHard) {
@@ -45,7 +45,7 @@ public:
         // clause, so that no query propagates it again (and no refutation names it).
         for (const GroupId g : options.necessary) {
             critical_.at(g) = 1;
-            given_.insert(g);
+            given_.at(g) = 1;
             solver_.add_clause(std::vector<Lit>{cnf.group(g).selector});
         }
         if (options.model_rotation) index_clauses();
@@ -100,7 +100,7 @@ private:
     bool solve_without(GroupId skip) {
         std::vector<Lit> assumptions = options_.assumptions;
         for (const GroupId g : assume_order_)
-            if (in_work_[g] && g != skip && given_.count(g) == 0) assumptions.push_back(cnf_.group(g).selector);
+            if (in_work_[g] && g != skip && !given_[g]) assumptions.push_back(cnf_.group(g).selector);
         const bool sat = options_.cases.empty() ? solve_whole(assumptions) : solve_cases(assumptions, skip);
         have_core_ = !sat;
         if (sat) save_model();
@@ -158,7 +158,7 @@ private:
         std::vector<char> in_core(in_work_.size(), 0);
         for (const GroupId g : failed_) in_core[g] = 1;
         for (GroupId g = 0; g < in_work_.size(); ++g) {
-            if (!in_work_[g] || in_core[g] || levels_[g] != level || given_.count(g) != 0) continue;
+            if (!in_work_[g] || in_core[g] || levels_[g] != level || given_[g]) continue;
             in_work_[g] = 0;
             const std::vector<Lit> off{-cnf_.group(g).selector};
             solver_.add_clause(off);  // never assumed again
@@ -178,9 +178,9 @@ private:
 
     // The search's own tables: per variable, per literal, per group, per case.
     void charge_tables() {
-        uint64_t b = heap_bytes(in_work_) + heap_bytes(critical_) + heap_bytes(fixed_) + heap_bytes(levels_) +
-                     heap_bytes(group_of_selector_) + heap_bytes(assume_order_) + 2 * (cnf_.num_vars() + uint64_t{1}) +
-                     heap_bytes(occurs_) + heap_bytes(group_clauses_) +
+        uint64_t b = heap_bytes(in_work_) + heap_bytes(critical_) + heap_bytes(given_) + heap_bytes(fixed_) +
+                     heap_bytes(levels_) + heap_bytes(group_of_selector_) + heap_bytes(assume_order_) +
+                     2 * (cnf_.num_vars() + uint64_t{1}) + heap_bytes(occurs_) + heap_bytes(group_clauses_) +
                      options_.cases.size() * (sizeof(std::vector<GroupId>) + 1);
         for (const auto& list : occurs_) b += heap_bytes(list);
         for (const auto& list : group_clauses_) b += heap_bytes(list);
@@ -277,7 +277,7 @@ private:
     MemoryCharge charge_;  // the tables below
     std::vector<char> in_work_;
     std::vector<char> critical_;
-    std::set<GroupId> given_;                           // MusOptions::necessary
+    std::vector<char> given_;                           // MusOptions::necessary
     std::vector<char> fixed_;                           // variables of the extra assumptions: never flipped
     std::vector<char> model_;                           // index: variable
     std::vector<std::vector<uint32_t>> occurs_;         // literal index -> clauses

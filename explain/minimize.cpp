@@ -63,7 +63,10 @@ void RealizabilityOracle::set_critical(std::vector<bool> critical) {
 
 std::optional<bool> RealizabilityOracle::known(const std::vector<bool>& asked) const {
     if (drops_critical(asked)) return true;
-    const std::vector<bool> keep = with_idle(asked);
+    return recorded(with_idle(asked));
+}
+
+std::optional<bool> RealizabilityOracle::recorded(const std::vector<bool>& keep) const {
     for (const auto& r : realizable_sets_)
         if (flags_within(keep, r)) return true;
     for (const auto& u : unrealizable_sets_)
@@ -83,7 +86,7 @@ bool RealizabilityOracle::realizable(const std::vector<bool>& asked) {
         return true;
     }
     const std::vector<bool> keep = with_idle(asked);
-    if (const std::optional<bool> answer = known(keep)) return *answer;
+    if (const std::optional<bool> answer = recorded(keep)) return *answer;
     ++checks_;
     // A check filters a copy of the labelled arena's base: without room for one beside it,
     // the labelled arena is dropped and the checks rebuild (each smaller than the base).

@@ -94,6 +94,8 @@ public:
 private:
     [[nodiscard]] bool in_focus(const std::vector<bool>& keep) const;
     [[nodiscard]] bool drops_critical(const std::vector<bool>& asked) const;
+    // The memo's answer for `keep` (idle safeties already kept), if any.
+    [[nodiscard]] std::optional<bool> recorded(const std::vector<bool>& keep) const;
     [[nodiscard]] bool solve_directly(const std::vector<bool>& keep);
     [[nodiscard]] bool solve_labelled(const KeptConjuncts& keep);
     void charge();
