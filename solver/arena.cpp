@@ -103,12 +103,6 @@ std::vector<T> concat(std::vector<T> a, const std::vector<T>& b) {
     return a;
 }
 
-std::vector<uint32_t> shifted(const std::vector<uint32_t>& vars, uint32_t by) {
-    std::vector<uint32_t> out;
-    for (const uint32_t v : vars) out.push_back(v + by);
-    return out;
-}
-
 std::vector<bool> as_mask(const std::vector<uint32_t>& vars, size_t n) {
     std::vector<bool> mask(n, false);
     for (const uint32_t v : vars) mask[v] = true;
@@ -154,8 +148,8 @@ public:
         const auto sys_trans = pieces(spec, Part::SysTrans);
         if (options.prune_lost_states) lost_ = lost_states(env_trans, sys_trans, a_.env_vars, domains_, kMaxChecks);
         a_.pruned = lost_.applies;
-        env_moves_ = MoveProduct(shifted(a_.env_vars, n_), compile(env_trans, n_), move_domains_);
-        const auto sys_next = shifted(a_.sys_vars, n_);
+        env_moves_ = MoveProduct(next_slots(a_.env_vars, n_), compile(env_trans, n_), move_domains_);
+        const auto sys_next = next_slots(a_.sys_vars, n_);
         sys_moves_ = MoveProduct(sys_next, compile(concat(sys_trans, primed(lost_.kept)), n_), move_domains_);
         if (!lost_.won.empty())
             won_moves_ = MoveProduct(sys_next, compile(concat(sys_trans, primed(lost_.won)), n_), move_domains_);

@@ -239,6 +239,12 @@ std::optional<CompiledFormula::SlotValues> CompiledFormula::values_node(uint32_t
     return std::nullopt;
 }
 
+std::vector<uint32_t> next_slots(const std::vector<uint32_t>& vars, uint32_t num_vars) {
+    std::vector<uint32_t> out;
+    for (const uint32_t v : vars) out.push_back(num_vars + v);
+    return out;
+}
+
 std::vector<CompiledFormula> compile_part(const Gr1Spec& spec, Part part) {
     std::vector<CompiledFormula> out;
     const auto n = static_cast<uint32_t>(spec.variables.size());

@@ -69,6 +69,9 @@ private:
     std::vector<uint32_t> slots_;
 };
 
+// The next-value slots of `vars` (variable indices) when there are `num_vars` variables.
+std::vector<uint32_t> next_slots(const std::vector<uint32_t>& vars, uint32_t num_vars);
+
 // Each conjunct of `part` of `spec`, compiled, in order.
 std::vector<CompiledFormula> compile_part(const Gr1Spec& spec, Part part);
 

@@ -120,11 +120,9 @@ Prover::Prover(const Gr1Spec& spec, const Arena& arena, InitSemantics init, cons
     for (uint32_t k = 0; k < trans_.size(); ++k) guards_.add(k, trans_[k], [&](uint32_t slot) { return slot < n_; });
     index_ = StateIndex(a_);
     domains_ = slot_domains(spec);
-    for (const uint32_t v : a_.sys_vars) sys_next_.push_back(n_ + v);
+    sys_next_ = next_slots(a_.sys_vars, n_);
     max_work_ = kBaseWork + 4 * uint64_t{a_.num_edges()};
-    std::vector<uint32_t> env_next;
-    for (const uint32_t v : a_.env_vars) env_next.push_back(n_ + v);
-    env_moves_.emplace(env_next, compile_part(spec, Part::EnvTrans), domains_);
+    env_moves_.emplace(next_slots(a_.env_vars, n_), compile_part(spec, Part::EnvTrans), domains_);
     env_moves_->set_poll([this] {
         if (++polls_ > kPollsPerEnumeration) throw Abandoned{};
     });

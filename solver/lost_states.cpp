@@ -13,8 +13,7 @@ namespace {
 bool always_moves(const std::vector<Formula>& moves, const std::vector<uint32_t>& env_vars,
                   const std::vector<SlotDomain>& domains, uint64_t max_checks) {
     const auto n = static_cast<uint32_t>(domains.size() / 2);
-    std::vector<uint32_t> assign;
-    for (const uint32_t v : env_vars) assign.push_back(n + v);
+    const std::vector<uint32_t> assign = next_slots(env_vars, n);
     std::vector<CompiledFormula> compiled;
     std::vector<uint32_t> read;
     for (const auto& f : moves) {

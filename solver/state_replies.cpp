@@ -11,11 +11,6 @@ std::vector<CompiledFormula> compile(const Gr1Spec& spec, std::initializer_list<
     return out;
 }
 
-std::vector<uint32_t> shifted(std::vector<uint32_t> vars, uint32_t by) {
-    for (uint32_t& v : vars) v += by;
-    return vars;
-}
-
 }  // namespace
 
 StateReplies::StateReplies(const Gr1Spec& spec)
@@ -23,7 +18,7 @@ StateReplies::StateReplies(const Gr1Spec& spec)
       env_vars_(variables_of(spec.variables, Player::Env)),
       sys_vars_(variables_of(spec.variables, Player::Sys)),
       env_trans_(compile(spec, {Part::EnvTrans})),
-      replies_(shifted(sys_vars_, n_), compile(spec, {Part::SysTrans}), slot_domains(spec)),
+      replies_(next_slots(sys_vars_, n_), compile(spec, {Part::SysTrans}), slot_domains(spec)),
       initial_(sys_vars_, compile(spec, {Part::EnvInit, Part::SysInit}), slot_domains(spec)) {}
 
 std::optional<std::vector<Valuation>> StateReplies::successors(const Valuation& state, const Valuation& input) {
