@@ -10,6 +10,7 @@
 
 #include <random>
 #include <set>
+#include <stdexcept>
 
 #include "explain/minimize.h"
 #include "solver/state_replies.h"
@@ -158,6 +159,19 @@ TEST(CriticalGuarantees, ProofsOnRandomSpecsHoldForTheReferenceSolver) {
               << " critical not proved\n";
     EXPECT_GT(t.specs, 600U);
     EXPECT_GT(t.proofs, 100U);
+}
+
+TEST(CriticalGuarantees, UnknownConjunctsAreRefused) {
+    const Gr1Spec spec = map_spec(3, InitSemantics::All);
+    const Arena arena = build_arena(spec, ArenaOptions{});
+    const auto too_far = [](size_t n) { return static_cast<uint32_t>(n + 5); };
+    CriticalCandidates trans, init, goals;
+    trans.sys_trans = {too_far(spec.part(Part::SysTrans).size())};
+    init.sys_init = {too_far(spec.part(Part::SysInit).size())};
+    goals.sys_goals = {too_far(spec.part(Part::SysGoals).size())};
+    EXPECT_THROW((void)critical_guarantees(spec, arena, InitSemantics::EnvAllSysExists, trans), std::out_of_range);
+    EXPECT_THROW((void)critical_guarantees(spec, arena, InitSemantics::EnvAllSysExists, init), std::out_of_range);
+    EXPECT_THROW((void)critical_guarantees(spec, arena, InitSemantics::EnvAllSysExists, goals), std::out_of_range);
 }
 
 // StateReplies gives, at every state and move of the (unpruned) arena, exactly its edges,
