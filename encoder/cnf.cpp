@@ -12,6 +12,13 @@ Var Cnf::new_var() {
     return static_cast<Var>(num_vars_);
 }
 
+Var Cnf::new_defined_var() {
+    const Var v = new_var();
+    defined_.resize(static_cast<size_t>(v), 0);
+    defined_.back() = 1;
+    return v;
+}
+
 GroupId Cnf::add_group(Provenance provenance, uint32_t conjunct) {
     const Var sel = new_var();
     groups_.push_back(Group{std::move(provenance), conjunct, sel});
@@ -44,8 +51,8 @@ void Cnf::charge() {
 
 uint64_t Cnf::bytes() const {
     return clauses_.capacity() * sizeof(Clause) + groups_.capacity() * sizeof(Group) +
-           names_.capacity() * sizeof(std::string) + preferred_.capacity() * sizeof(Lit) + heap_bytes_ +
-           uint64_t{num_vars_} * 24;
+           names_.capacity() * sizeof(std::string) + preferred_.capacity() * sizeof(Lit) + defined_.capacity() +
+           heap_bytes_ + uint64_t{num_vars_} * 24;
 }
 
 std::vector<GroupId> Cnf::all_groups() const {

@@ -44,6 +44,12 @@ class Cnf {
 public:
     // A fresh variable.
     Var new_var();
+    // A fresh variable that stands for a formula (a Tseitin variable): the clauses that
+    // name it are its definition and its uses, so that whoever reads it needs them.
+    Var new_defined_var();
+    [[nodiscard]] bool defined(Var v) const {
+        return v > 0 && static_cast<size_t>(v) <= defined_.size() && defined_[static_cast<size_t>(v) - 1] != 0;
+    }
     // A new group with a fresh selector variable; ids count from 0.
     GroupId add_group(Provenance provenance, uint32_t conjunct);
     // Appends a clause; its literals must name existing variables, `group` an existing group or kHard.
@@ -85,7 +91,8 @@ private:
     std::vector<Group> groups_;
     std::vector<std::string> names_;  // index v-1
     std::vector<Lit> preferred_;
-    uint64_t heap_bytes_ = 0;  // the clauses' literals and the names' characters
+    std::vector<char> defined_;  // index v-1, up to the last defined variable
+    uint64_t heap_bytes_ = 0;    // the clauses' literals and the names' characters
     std::string what_ = "a SAT query";
     MemoryCharge charge_;
 };

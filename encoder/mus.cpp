@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "encoder/case_cones.h"
 #include "encoder/sat.h"
 
 namespace gr1x::encoder {
@@ -24,7 +25,7 @@ public:
     MusSearch(const Cnf& cnf, const MusOptions& options, ResourceBudget* budget)
         : cnf_(cnf),
           options_(options),
-          solver_(make_solver(cnf, budget)),
+          budget_(budget),
           charge_(budget),
           in_work_(cnf.groups().size(), 0),
           critical_(cnf.groups().size(), 0),
@@ -41,14 +42,17 @@ public:
         for (const Lit l : options.assumptions)
             if (static_cast<uint32_t>(var_of(l)) <= cnf.num_vars()) fixed_[static_cast<size_t>(var_of(l))] = 1;
         for (const GroupId g : options.groups ? *options.groups : cnf.all_groups()) in_work_.at(g) = 1;
-        // A group known necessary is assumed once and for all: its selector becomes a unit
-        // clause, so that no query propagates it again (and no refutation names it).
+        // A group known necessary is never tried; its selector is a unit clause in every
+        // solver (shared(), refute_case).
         for (const GroupId g : options.necessary) {
             critical_.at(g) = 1;
             given_.at(g) = 1;
-            solver_.add_clause(std::vector<Lit>{cnf.group(g).selector});
         }
         if (options.model_rotation) index_clauses();
+        if (!options.cases.empty()) {
+            cones_ = CaseCones(cnf, options.cases);
+            local_of_.assign(cnf.num_vars() + size_t{1}, 0);
+        }
         charge_tables();
     }
 
@@ -61,13 +65,29 @@ public:
             for (GroupId g = 0; g < in_work_.size(); ++g)
                 if (in_work_[g]) result_.core.push_back(g);
         }
-        result_.sat_calls = solver_.solve_calls();
+        result_.sat_calls = sat_calls();
         return result_;
     }
 
 private:
     [[nodiscard]] bool budget_left() const {
-        return options_.max_sat_calls == 0 || solver_.solve_calls() < options_.max_sat_calls;
+        return options_.max_sat_calls == 0 || sat_calls() < options_.max_sat_calls;
+    }
+    // The shared solver's calls and the cones' (refute_case).
+    [[nodiscard]] uint64_t sat_calls() const { return (solver_ ? solver_->solve_calls() : 0) + cone_calls_; }
+
+    // The solver of the whole formula, made on first use (with cases, only when a cone does
+    // not refute its case). The groups known necessary are unit clauses there, so that no
+    // query propagates them again (and no refutation names them); those refined away are
+    // switched off.
+    SatSolver& shared() {
+        if (!solver_) {
+            solver_ = make_solver(cnf_, budget_);
+            for (GroupId g = 0; g < in_work_.size(); ++g)
+                if (given_[g] || !in_work_[g])
+                    solver_->add_clause(std::vector<Lit>{given_[g] ? cnf_.group(g).selector : -cnf_.group(g).selector});
+        }
+        return *solver_;
     }
 
     // Tries every working group of `level` for removal; the groups of later levels stay.
@@ -108,8 +128,8 @@ private:
     }
 
     bool solve_whole(const std::vector<Lit>& assumptions) {
-        if (solver_.solve(assumptions)) return true;
-        failed_ = groups_of(solver_.failed_assumptions());
+        if (shared().solve(assumptions)) return true;
+        failed_ = groups_of(shared().failed_assumptions());
         return false;
     }
 
@@ -125,11 +145,13 @@ private:
             const size_t c = (last_case_ + k) % n;
             if (!still_refuted(c, skip)) {
                 assumptions.back() = options_.cases[c];
-                if (solver_.solve(assumptions)) {
-                    last_case_ = c;
-                    return true;
+                if (!refute_case(c, skip)) {
+                    if (shared().solve(assumptions)) {
+                        last_case_ = c;
+                        return true;
+                    }
+                    case_core_[c] = groups_of(shared().failed_assumptions());
                 }
-                case_core_[c] = groups_of(solver_.failed_assumptions());
                 case_refuted_[c] = 1;
             }
             for (const GroupId g : case_core_[c]) in_core[g] = 1;
@@ -138,6 +160,62 @@ private:
         for (GroupId g = 0; g < in_core.size(); ++g)
             if (in_core[g]) failed_.push_back(g);
         return false;
+    }
+
+    /*------------------------------------------------------------------------------------
+     | Case c on its cone alone (case_cones.h), in a solver of its own, under the working
+     | groups of the cone less `skip`. True: unsatisfiable, and then so with every clause;
+     | the shared solver is not touched, case_core_[c] is set. False proves
+     | nothing: the caller asks the whole formula. A solver per case costs what the cone
+     | costs; on the shared solver every refutation left clauses that later cases visit.
+     *----------------------------------------------------------------------------------*/
+    bool refute_case(size_t c, GroupId skip) {
+        const std::vector<uint32_t> cone = cones_.cone(c);
+        std::vector<Var> global{0};  // local variable -> global one
+        auto local = [&](Lit l) {
+            int32_t& v = local_of_[static_cast<size_t>(var_of(l))];
+            if (v == 0) {
+                v = static_cast<int32_t>(global.size());
+                global.push_back(var_of(l));
+            }
+            return l < 0 ? -v : v;
+        };
+        SatSolver cs;
+        std::vector<Lit> buf;
+        std::vector<GroupId> groups;
+        for (const uint32_t i : cone) {
+            const Clause& clause = cnf_.clauses()[i];
+            if (clause.group != kHard && !in_work_[clause.group]) continue;  // refined away: off
+            buf.clear();
+            for (const Lit l : clause.lits) buf.push_back(local(l));
+            if (clause.group != kHard) {
+                buf.push_back(-local(cnf_.group(clause.group).selector));
+                groups.push_back(clause.group);
+            }
+            cs.add_clause(buf);
+        }
+        std::sort(groups.begin(), groups.end());
+        groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
+        std::vector<Lit> assumptions{local(options_.cases[c])};
+        for (const Lit l : options_.assumptions)
+            if (local_of_[static_cast<size_t>(var_of(l))] != 0) assumptions.push_back(local(l));
+        for (const GroupId g : groups) {
+            const Lit sel = local(cnf_.group(g).selector);
+            if (given_[g])
+                cs.add_clause(std::vector<Lit>{sel});
+            else if (g != skip)
+                assumptions.push_back(sel);
+        }
+        const bool unsat = !cs.solve(assumptions);
+        if (unsat) {
+            std::vector<Lit> failed;
+            for (const Lit l : cs.failed_assumptions())
+                failed.push_back(l < 0 ? -global[static_cast<size_t>(-l)] : global[static_cast<size_t>(l)]);
+            case_core_[c] = groups_of(failed);
+        }
+        for (size_t v = 1; v < global.size(); ++v) local_of_[static_cast<size_t>(global[v])] = 0;
+        ++cone_calls_;
+        return unsat;
     }
 
     [[nodiscard]] bool still_refuted(size_t c, GroupId skip) const {
@@ -161,7 +239,7 @@ private:
             if (!in_work_[g] || in_core[g] || levels_[g] != level || given_[g]) continue;
             in_work_[g] = 0;
             const std::vector<Lit> off{-cnf_.group(g).selector};
-            solver_.add_clause(off);  // never assumed again
+            if (solver_) solver_->add_clause(off);  // never assumed again
         }
     }
 
@@ -173,7 +251,7 @@ private:
     void save_model() {
         model_.assign(cnf_.num_vars() + 1, 0);
         for (Var v = 1; static_cast<uint32_t>(v) <= cnf_.num_vars(); ++v)
-            model_[static_cast<size_t>(v)] = solver_.model_value(v) ? 1 : 0;
+            model_[static_cast<size_t>(v)] = solver_->model_value(v) ? 1 : 0;
     }
 
     // The search's own tables: per variable, per literal, per group, per case.
@@ -181,7 +259,8 @@ private:
         uint64_t b = heap_bytes(in_work_) + heap_bytes(critical_) + heap_bytes(given_) + heap_bytes(fixed_) +
                      heap_bytes(levels_) + heap_bytes(group_of_selector_) + heap_bytes(assume_order_) +
                      2 * (cnf_.num_vars() + uint64_t{1}) + heap_bytes(occurs_) + heap_bytes(group_clauses_) +
-                     options_.cases.size() * (sizeof(std::vector<GroupId>) + 1);
+                     options_.cases.size() * (sizeof(std::vector<GroupId>) + 1) + cones_.bytes() +
+                     heap_bytes(local_of_);
         for (const auto& list : occurs_) b += heap_bytes(list);
         for (const auto& list : group_clauses_) b += heap_bytes(list);
         charge_.set(b, [this] { return "in the group-MUS of " + cnf_.what() + ", before its first SAT call"; });
@@ -273,8 +352,9 @@ private:
 
     const Cnf& cnf_;
     const MusOptions& options_;
-    SatSolver solver_;
-    MemoryCharge charge_;  // the tables below
+    ResourceBudget* budget_;
+    std::optional<SatSolver> solver_;  // shared()
+    MemoryCharge charge_;              // the tables below
     std::vector<char> in_work_;
     std::vector<char> critical_;
     std::vector<char> given_;                           // MusOptions::necessary
@@ -289,6 +369,9 @@ private:
     std::vector<GroupId> failed_;                       // the groups of the last refutation
     std::vector<std::vector<GroupId>> case_core_;       // per case: the groups of its last refutation
     std::vector<char> case_refuted_;                    // per case: case_core_ holds a refutation
+    CaseCones cones_;                                   // with cases: each case's clauses
+    uint64_t cone_calls_ = 0;                           // refute_case's SAT calls
+    std::vector<int32_t> local_of_;                     // refute_case's: global variable -> local one, 0 outside
     size_t last_case_ = 0;                              // the case of the last model
     MusResult result_;
 };

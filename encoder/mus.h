@@ -19,8 +19,12 @@
 // escapes at node q" for every node q) may name the case literals. Each question is then
 // asked case by case, under each literal in turn: UNSAT iff every case is, the union of the
 // cases' failed assumptions refines, and a case whose last refutation used only groups
-// still present (and not the one being tried) is not asked again. One proof by cases on a
-// single solver would decide thousands of unrelated variables between two cases.
+// still present (and not the one being tried) is not asked again. A case is asked first
+// of its cone alone (case_cones.h), in a small solver of its own; only when the cone does
+// not refute it, of the whole formula on one shared solver. (One proof by cases on a
+// single solver would decide thousands of unrelated variables between two cases, and
+// case by case there, every refutation leaves a learnt clause that later cases visit.)
+// sat_calls counts both kinds.
 #pragma once
 
 #include <cstdint>

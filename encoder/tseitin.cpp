@@ -157,7 +157,7 @@ Valuation Encoding::decode(const SatSolver& solver, uint32_t step) const {
 }
 
 Lit Encoding::define(Kind kind, const std::vector<Lit>& kids, GroupId group, uint32_t step) {
-    const Lit x = cnf_.new_var();
+    const Lit x = cnf_.new_defined_var();
     auto clause = [&](std::vector<Lit> c) { cnf_.add_clause(std::move(c), group, step); };
     switch (kind) {
         case Kind::And: {  // x <-> AND kids
@@ -262,7 +262,7 @@ void Encoding::for_each_first_value(const Formula& f, F&& fn) const {
  |   !x -> fails:  [t0=a] & !x -> OR F,  or  [t0=a] & [t1=b] -> x  for each b in H.
  *------------------------------------------------------------------------------------*/
 Lit Encoding::pair_literal(const Formula& f, uint32_t step, GroupId group) {
-    const Lit x = cnf_.new_var();
+    const Lit x = cnf_.new_defined_var();
     const VarRef r0 = f.sum().terms[0].first;
     const VarRef r1 = f.sum().terms[1].first;
     auto direction = [&](Lit at, Lit when, const std::vector<int32_t>& to, const std::vector<int32_t>& not_to) {
@@ -330,7 +330,7 @@ Lit Encoding::compare_literal(const Formula& f, uint32_t step, GroupId group) {
     if (f.sum().terms.size() == 1 && holds == 1) return ref_literal(f.sum().terms[0].first, a_hold[0], step);
     if (f.sum().terms.size() == 1 && fails == 1) return -ref_literal(f.sum().terms[0].first, a_fail[0], step);
     // Exactly one combination is true (one-hot), so x <-> (the true one satisfies the comparison).
-    const Lit x = cnf_.new_var();
+    const Lit x = cnf_.new_defined_var();
     Combinations combos(f.sum(), vars_);
     do {
         std::vector<Lit> c = combination_clause(f, combos.values(), step);

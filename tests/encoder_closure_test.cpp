@@ -10,6 +10,7 @@
 #include <random>
 #include <set>
 
+#include "encoder/case_cones.h"
 #include "encoder/mus.h"
 #include "encoder/sat.h"
 #include "encoder/unroll_closure.h"
@@ -157,6 +158,119 @@ TEST(ClosureQuery, TheMusByCasesAndAsOneQueryIsMinimal) {
         }
     }
     EXPECT_GT(nonempty, 60U);
+}
+
+// The case literals of a closure query, as explain asks its group-MUS.
+std::vector<Lit> case_literals(const ClosureUnrolling& u) {
+    std::vector<Lit> out = u.node_lit;
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    if (u.init_world != 0) out.push_back(u.init_world);
+    return out;
+}
+
+// From random starting groups under which no node escapes, with the groups that every
+// unsatisfiable subset of them needs given as necessary: the MUS by cases (each case asked
+// of its cone first) is minimal by brute force and keeps the given groups.
+TEST(ClosureQuery, TheMusByCasesFromSomeGroupsWithNecessaryOnesIsMinimal) {
+    std::mt19937 rng(5);
+    size_t asked = 0, given = 0;
+    for (const Case& c : cases(80)) {
+        const ClosureUnrolling u = unroll_closure(c.spec, c.cs, c.query);
+        const Cnf& cnf = u.unrolling.encoding.cnf();
+        for (int trial = 0; trial < 4; ++trial) {
+            std::set<GroupId> kept;
+            for (const GroupId g : cnf.all_groups())
+                if (rng() % 4 != 0) kept.insert(g);
+            if (escapes(c, u, kept)) continue;
+            MusOptions o;
+            o.cases = case_literals(u);
+            o.groups = std::vector<GroupId>(kept.begin(), kept.end());
+            for (const GroupId g : kept) {
+                std::set<GroupId> without = kept;
+                without.erase(g);
+                if (escapes(c, u, without) && rng() % 2 == 0) o.necessary.push_back(g);
+            }
+            const MusResult m = group_mus(cnf, o);
+            ASSERT_TRUE(m.unsat);
+            EXPECT_TRUE(m.minimal);
+            const std::set<GroupId> core(m.core.begin(), m.core.end());
+            EXPECT_FALSE(escapes(c, u, core));
+            for (const GroupId g : o.necessary) EXPECT_EQ(core.count(g), 1U) << "given group " << g << " dropped";
+            for (const GroupId g : core) {
+                std::set<GroupId> smaller = core;
+                smaller.erase(g);
+                EXPECT_TRUE(escapes(c, u, smaller)) << "group " << g << " is not needed";
+                EXPECT_EQ(kept.count(g), 1U) << "group " << g << " was not among the starting groups";
+            }
+            ++asked;
+            given += o.necessary.size();
+        }
+    }
+    EXPECT_GT(asked, 100U);
+    EXPECT_GT(given, 50U);
+}
+
+// Each case's cone is the least set of clauses that holds the clauses naming the negation
+// of its literal and every clause naming a defined variable of a clause in it (computed
+// here by a naive fixpoint), with the hard clauses without a case literal over the
+// variables that set names; on the whole query, the cones alone refute most cases.
+TEST(CaseCones, AreTheLeastClosedSetsAndRefuteMostCases) {
+    size_t cases_seen = 0, refuted = 0;
+    for (const Case& c : cases(60)) {
+        const ClosureUnrolling u = unroll_closure(c.spec, c.cs, c.query);
+        const Cnf& cnf = u.unrolling.encoding.cnf();
+        const std::vector<Lit> lits = case_literals(u);
+        CaseCones cones(cnf, lits);
+        const auto clauses = cnf.clauses();
+        for (size_t k = 0; k < lits.size(); ++k) {
+            std::vector<char> in(clauses.size(), 0);
+            for (size_t i = 0; i < clauses.size(); ++i)
+                for (const Lit l : clauses[i].lits) in[i] = in[i] || l == -lits[k];
+            for (bool grew = true; grew;) {
+                grew = false;
+                std::set<Var> read;
+                for (size_t i = 0; i < clauses.size(); ++i)
+                    if (in[i])
+                        for (const Lit l : clauses[i].lits)
+                            if (cnf.defined(var_of(l))) read.insert(var_of(l));
+                for (size_t i = 0; i < clauses.size(); ++i)
+                    for (const Lit l : clauses[i].lits)
+                        if (!in[i] && read.count(var_of(l)) != 0) in[i] = 1, grew = true;
+            }
+            std::set<Var> named;
+            for (size_t i = 0; i < clauses.size(); ++i)
+                if (in[i])
+                    for (const Lit l : clauses[i].lits) named.insert(var_of(l));
+            for (size_t i = 0; i < clauses.size(); ++i)
+                if (clauses[i].group == kHard && !clauses[i].lits.empty() &&
+                    std::all_of(clauses[i].lits.begin(), clauses[i].lits.end(),
+                                [&](Lit l) { return named.count(var_of(l)) != 0; }) &&
+                    std::none_of(clauses[i].lits.begin(), clauses[i].lits.end(),
+                                 [&](Lit l) { return std::find(lits.begin(), lits.end(), var_of(l)) != lits.end(); }))
+                    in[i] = 1;
+            std::vector<uint32_t> expected;
+            for (uint32_t i = 0; i < clauses.size(); ++i)
+                if (in[i]) expected.push_back(i);
+            const std::vector<uint32_t> cone = cones.cone(k);
+            EXPECT_EQ(cone, expected) << "case " << k;
+            // The cone alone, every group on.
+            SatSolver s;
+            std::vector<Lit> buf;
+            for (const uint32_t i : cone) {
+                buf = clauses[i].lits;
+                if (clauses[i].group != kHard) buf.push_back(-cnf.group(clauses[i].group).selector);
+                s.add_clause(buf);
+            }
+            std::vector<Lit> assumptions = cnf.selectors(cnf.all_groups());
+            assumptions.push_back(lits[k]);
+            refuted += s.solve(assumptions) ? 0 : 1;
+            ++cases_seen;
+        }
+        EXPECT_THROW((void)cones.cone(lits.size()), std::out_of_range);
+    }
+    EXPECT_GT(cases_seen, 300U);
+    EXPECT_GT(refuted, cases_seen * 99 / 100) << refuted << " of " << cases_seen << " cases refuted by their cone";
 }
 
 TEST(ClosureQuery, RejectsWhatIsNotAClosedSetOfNodes) {
