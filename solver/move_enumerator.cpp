@@ -60,7 +60,19 @@ MoveEnumerator::MoveEnumerator(std::vector<uint32_t> assign, std::vector<Compile
         bits += width(domains[s]);
     }
     cacheable_ = bits <= 64;
-    if (bits <= kDirectBits) direct_.assign(size_t{1} << bits, 0);
+    key_bits_ = bits;
+}
+
+// Pre: cacheable_, key_bits_ <= kDirectBits, direct_ empty. Post: direct_ and entries_
+// hold cache_'s entries (entries_[id - 1] has id), cache_ is empty.
+void MoveEnumerator::make_direct() {
+    direct_.assign(size_t{1} << key_bits_, 0);
+    entries_.resize(cache_.size());
+    for (const auto& [k, e] : cache_) {
+        entries_[e.id - 1] = e;
+        direct_[k] = e.id;
+    }
+    cache_ = {};
 }
 
 bool MoveEnumerator::specialise(const int32_t* slots) {
@@ -140,6 +152,8 @@ uint64_t MoveEnumerator::key(const int32_t* slots) const {
 
 MoveEnumerator::Solutions MoveEnumerator::solutions(int32_t* slots) {
     const auto width = static_cast<uint32_t>(assign_.size());
+    if (direct_.empty() && cacheable_ && key_bits_ <= kDirectBits && 64 * cache_.size() >= (size_t{1} << key_bits_))
+        make_direct();
     if (!direct_.empty()) {
         const uint64_t k = key(slots);
         GR1X_ASSERT(k < direct_.size());
@@ -162,7 +176,7 @@ MoveEnumerator::Solutions MoveEnumerator::solutions(int32_t* slots) {
     auto it = cache_.find(k);
     ++lookups_;
     if (it != cache_.end()) ++hits_;
-    if (lookups_ == kProbe && hits_ * 2 < lookups_) {
+    if (lookups_ == kProbe && hits_ * 2 < lookups_ && key_bits_ > kDirectBits) {
         // The projection hardly repeats: caching costs more than it saves.
         cacheable_ = false;
         cache_ = {};

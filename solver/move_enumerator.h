@@ -73,6 +73,7 @@ private:
     void narrow(const int32_t* slots);
     [[nodiscard]] bool holds_at(uint32_t level, const int32_t* slots) const;
     [[nodiscard]] uint64_t key(const int32_t* slots) const;
+    void make_direct();
 
     std::vector<uint32_t> assign_;
     std::vector<SlotDomain> assign_domains_;
@@ -101,8 +102,11 @@ private:
         uint32_t id;
     };
     std::unordered_map<uint64_t, CacheEntry> cache_;
-    // Projections of at most kDirectBits bits: entry index + 1 by key, 0 when absent.
+    // Projections of at most kDirectBits bits: entry index + 1 by key, 0 when absent; made
+    // from cache_ once that holds a 64th of the keys (so that an enumerator used for a few
+    // states does not clear a table of every key).
     static constexpr uint32_t kDirectBits = 16;
+    uint32_t key_bits_ = 0;
     std::vector<uint32_t> direct_;
     std::vector<CacheEntry> entries_;
     PodVector<int32_t> pool_;

@@ -254,6 +254,30 @@ TEST(MoveSearch, ACacheThatNeverHitsSwitchesOffAndStaysCorrect) {
     }
 }
 
+// A projection of at most 16 bits is cached in a hash map first and moved to a table by key
+// once that holds a 64th of the keys: the lists and their ids stay what they were, and the
+// cache is never switched off however rarely it hits.
+TEST(MoveSearch, ASmallProjectionKeepsItsListsAndIdsWhenItsTableIsMade) {
+    const Gr1Spec spec = slugs::parse_structuredslugs(
+        "[INPUT]\nx:0...9999\n[OUTPUT]\ny:0...9999\n[SYS_TRANS]\ny' = x' | y' = 0\n", "small.structuredslugs");
+    MoveEnumerator one({3}, compile_part(spec, Part::SysTrans), slot_domains(spec));
+    std::vector<int32_t> values(4, 0);
+    std::map<int32_t, uint32_t> id_of;
+    for (int round = 0; round < 2; ++round)
+        for (int32_t k = 0; k < 9000; k += 3) {
+            values[2] = k;
+            const auto s = one.solutions(values.data());
+            ASSERT_EQ(s.count, k == 0 ? 1U : 2U) << k;
+            std::set<int32_t> got;
+            for (uint32_t j = 0; j < s.count; ++j) got.insert(s[j][0]);
+            ASSERT_EQ(got, (k == 0 ? std::set<int32_t>{0} : std::set<int32_t>{0, k})) << k;
+            ASSERT_NE(s.id, 0U) << k;
+            const auto [it, first] = id_of.try_emplace(k, s.id);
+            ASSERT_EQ(it->second, s.id) << "round " << round << ", x' = " << k;
+            ASSERT_EQ(first, round == 0);
+        }
+}
+
 // A search stops when its poll throws: a long enumeration can be interrupted inside.
 TEST(MoveSearch, APollThatThrowsStopsTheSearch) {
     const Gr1Spec spec = slugs::parse_structuredslugs(
