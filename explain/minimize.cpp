@@ -57,8 +57,11 @@ std::vector<bool> RealizabilityOracle::with_idle(std::vector<bool> keep) const {
 
 void RealizabilityOracle::set_critical(std::vector<bool> critical) {
     critical_ = std::move(critical);
-    for (size_t g = 0; g < critical_.size() && g < idle_.size(); ++g)
-        if (idle_[g]) critical_[g] = false;  // kept in every check: dropping one is never asked
+    critical_list_.clear();
+    for (size_t g = 0; g < critical_.size(); ++g) {
+        if (g < idle_.size() && idle_[g]) critical_[g] = false;  // kept in every check: dropping one is never asked
+        if (critical_[g]) critical_list_.push_back(g);
+    }
 }
 
 std::optional<bool> RealizabilityOracle::known(const std::vector<bool>& asked) const {
@@ -75,9 +78,8 @@ std::optional<bool> RealizabilityOracle::recorded(const std::vector<bool>& keep)
 }
 
 bool RealizabilityOracle::drops_critical(const std::vector<bool>& asked) const {
-    for (size_t g = 0; g < asked.size() && g < critical_.size(); ++g)  // critical ones are never idle
-        if (critical_[g] && !asked[g]) return true;
-    return false;
+    return std::any_of(critical_list_.begin(), critical_list_.end(),  // critical ones are never idle
+                       [&](size_t g) { return g < asked.size() && !asked[g]; });
 }
 
 bool RealizabilityOracle::realizable(const std::vector<bool>& asked) {
@@ -230,7 +232,7 @@ uint32_t delete_members(RealizabilityOracle& oracle, std::vector<bool>& core) {
     oracle.expect_subsets_of(core);
     uint32_t undecided = 0;
     for (size_t g = 0; g < core.size(); ++g) {
-        if (!core[g]) continue;
+        if (!core[g] || oracle.critical(g)) continue;  // a critical member is in every core
         core[g] = false;
         const std::optional<bool> r = oracle.try_realizable(core);
         undecided += r ? 0 : 1;

@@ -109,7 +109,8 @@ private:
     uint32_t arena_builds_ = 0;
     uint32_t attraction_proofs_ = 0;
     uint32_t critical_answers_ = 0;
-    std::vector<bool> critical_;  // per group, set_critical's
+    std::vector<bool> critical_;         // per group, set_critical's
+    std::vector<size_t> critical_list_;  // the groups of critical_, ascending
     std::vector<bool> universe_;
     std::optional<LabelledArena> labelled_;
     std::optional<KeptConjuncts> expected_;    // expect_subsets_of's set, on labelled_
