@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -58,6 +59,8 @@ private:
     // The conjuncts that can fail at `slots` (current values), ascending, less c; `has_c`:
     // c was among them.
     [[nodiscard]] std::vector<uint32_t> active_at(const int32_t* slots, uint32_t c, bool& has_c) const;
+    // The classes, ascending, whose value of proj_[*by] is `value` (all without `by`).
+    [[nodiscard]] std::vector<uint32_t> classes_with(std::optional<size_t> by, int64_t value) const;
     // en.solutions(slots) within kPollsPerEnumeration polls; false when abandoned.
     [[nodiscard]] bool enumerate(MoveEnumerator& en, int32_t* slots, MoveEnumerator::Solutions& out);
     [[nodiscard]] bool in_win(const std::vector<int32_t>& values) const {
@@ -81,13 +84,14 @@ private:
     uint32_t n_;
     Bitset win_;
     std::vector<CompiledFormula> trans_;
-    GuardIndex guards_;                                 // trans_ by their guards over the current state
-    StateIndex index_;                                  // the arena's states by valuation
-    std::vector<SlotDomain> domains_;                   // every slot's
-    std::vector<uint32_t> sys_next_;                    // the slots a reply assigns
-    std::vector<uint32_t> proj_;                        // the system variables that classes agree on
-    std::vector<uint32_t> class_of_;                    // per state
-    std::vector<int32_t> class_value_;                  // per class, proj_.size() values
+    GuardIndex guards_;                // trans_ by their guards over the current state
+    StateIndex index_;                 // the arena's states by valuation
+    std::vector<SlotDomain> domains_;  // every slot's
+    std::vector<uint32_t> sys_next_;   // the slots a reply assigns
+    std::vector<uint32_t> proj_;       // the system variables that classes agree on
+    std::vector<uint32_t> class_of_;   // per state
+    // Per variable of proj_: (value, class) for every class, ascending.
+    std::vector<std::vector<std::pair<int32_t, uint32_t>>> by_value_;
     std::vector<uint32_t> class_begin_, class_states_;  // per class its states outside W (CSR)
     std::vector<std::vector<uint32_t>> sure_;           // per class: the classes it surely reaches next
     // Each requirement: one of these start classes must reach an escape (a start outside W
@@ -152,6 +156,7 @@ void Prover::make_classes(const std::vector<uint32_t>& safeties) {
     }
     if (proj_.empty()) return;
     std::unordered_map<uint64_t, uint32_t> id;
+    by_value_.assign(proj_.size(), {});
     std::vector<int32_t> values(n_);
     class_of_.resize(a_.num_states());
     for (uint32_t s = 0; s < a_.num_states(); ++s) {
@@ -162,10 +167,11 @@ void Prover::make_classes(const std::vector<uint32_t>& safeties) {
                   static_cast<uint64_t>(int64_t{values[v]} - spec_.variables[v].lo);
         const auto [it, added] = id.emplace(key, static_cast<uint32_t>(id.size()));
         if (added)
-            for (const uint32_t v : proj_) class_value_.push_back(values[v]);
+            for (size_t i = 0; i < proj_.size(); ++i) by_value_[i].emplace_back(values[proj_[i]], it->second);
         class_of_[s] = it->second;
     }
     const auto classes = static_cast<uint32_t>(id.size());
+    for (auto& list : by_value_) std::sort(list.begin(), list.end());
     class_begin_.assign(size_t{classes} + 1, 0);
     for (uint32_t s = 0; s < a_.num_states(); ++s)
         if (!win_.test(s)) ++class_begin_[class_of_[s] + 1];
@@ -201,6 +207,7 @@ void Prover::make_classes(const std::vector<uint32_t>& safeties) {
     }
     tables_bytes_ = index_.bytes() + 4 * (uint64_t{class_of_.capacity()} + class_states_.capacity());
     for (const auto& t : sure_) tables_bytes_ += 24 + 4 * uint64_t{t.capacity()};
+    for (const auto& t : by_value_) tables_bytes_ += 24 + 8 * uint64_t{t.capacity()};
     make_needs();
 }
 
@@ -392,8 +399,7 @@ bool Prover::safety(uint32_t c) {
     size_t left = needs_.size();
     uint32_t tried = 0;
     std::vector<size_t> helps;
-    for (uint32_t cls = 0; cls < sure_.size(); ++cls) {
-        if (by && class_value_[size_t{cls} * proj_.size() + *by] != value) continue;
+    for (const uint32_t cls : classes_with(by, value)) {
         if (++work_ > max_work_) return false;
         helps.clear();
         for (size_t r = 0; r < needs_.size(); ++r)
@@ -409,6 +415,20 @@ bool Prover::safety(uint32_t c) {
         if (left == 0) return true;
     }
     return false;
+}
+
+std::vector<uint32_t> Prover::classes_with(std::optional<size_t> by, int64_t value) const {
+    std::vector<uint32_t> out;
+    if (!by) {
+        out.resize(sure_.size());
+        std::iota(out.begin(), out.end(), 0U);
+        return out;
+    }
+    const auto& list = by_value_[*by];
+    auto it = std::lower_bound(list.begin(), list.end(), value,
+                               [](const std::pair<int32_t, uint32_t>& e, int64_t v) { return e.first < v; });
+    for (; it != list.end() && it->first == value; ++it) out.push_back(it->second);
+    return out;
 }
 
 bool Prover::goal(uint32_t g) const {
