@@ -99,6 +99,80 @@ std::vector<uint32_t> CaseCones::cone(size_t c) {
     return out;
 }
 
+CaseRefuter::CaseRefuter(const Cnf& cnf, std::span<const Lit> cases)
+    : cnf_(&cnf),
+      cases_(cases.begin(), cases.end()),
+      cones_(cnf, cases),
+      local_of_(cnf.num_vars() + size_t{1}, 0),
+      loaded_(cnf.clauses().size(), 0),
+      unit_of_(cnf.groups().size(), 0) {}
+
+void CaseRefuter::reset() {
+    for (size_t v = 1; v < global_of_.size(); ++v) local_of_[static_cast<size_t>(global_of_[v])] = 0;
+    global_of_.assign(1, 0);
+    solver_.emplace();
+    asked_ = 0;
+    if (++generation_ == 0) {  // the generations wrapped around
+        std::fill(loaded_.begin(), loaded_.end(), 0);
+        std::fill(unit_of_.begin(), unit_of_.end(), 0);
+        generation_ = 1;
+    }
+}
+
+Lit CaseRefuter::local(Lit l) {
+    int32_t& v = local_of_[static_cast<size_t>(var_of(l))];
+    if (v == 0) {
+        v = static_cast<int32_t>(global_of_.size());
+        global_of_.push_back(var_of(l));
+    }
+    return l < 0 ? -v : v;
+}
+
+std::optional<std::vector<Lit>> CaseRefuter::refute(size_t c, std::span<const Lit> extra,
+                                                    const std::function<Use(GroupId)>& use) {
+    if (!solver_ || asked_ >= kCasesPerSolver) reset();
+    ++asked_;
+    ++calls_;
+    std::vector<Lit> assumptions;
+    std::vector<Lit> buf;
+    std::vector<GroupId> groups;
+    for (const uint32_t i : cones_.cone(c)) {
+        const Clause& clause = cnf_->clauses()[i];
+        if (clause.group != kHard) groups.push_back(clause.group);
+        if (loaded_[i] == generation_) continue;
+        loaded_[i] = generation_;
+        buf.clear();
+        for (const Lit l : clause.lits) buf.push_back(local(l));
+        if (clause.group != kHard) buf.push_back(-local(cnf_->group(clause.group).selector));
+        solver_->add_clause(buf);
+    }
+    std::sort(groups.begin(), groups.end());
+    groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
+    for (const GroupId g : groups) {
+        const Use u = use(g);
+        const Lit sel = local(cnf_->group(g).selector);
+        if (u == Use::Assumed) assumptions.push_back(sel);
+        if (u == Use::Given && unit_of_[g] != generation_) {
+            unit_of_[g] = generation_;
+            solver_->add_clause(std::vector<Lit>{sel});
+        }
+    }
+    for (const Lit l : extra)
+        if (local_of_[static_cast<size_t>(var_of(l))] != 0) assumptions.push_back(local(l));
+    assumptions.push_back(local(cases_.at(c)));  // last: its refutation's learnt clause asserts its negation
+    if (solver_->solve(assumptions)) return std::nullopt;
+    std::vector<Lit> failed;
+    for (const Lit l : solver_->failed_assumptions())
+        failed.push_back(l < 0 ? -global_of_[static_cast<size_t>(-l)] : global_of_[static_cast<size_t>(l)]);
+    return failed;
+}
+
+uint64_t CaseRefuter::bytes() const {
+    return cones_.bytes() +
+           4 * (uint64_t{local_of_.capacity()} + global_of_.capacity() + loaded_.capacity() + unit_of_.capacity()) +
+           (solver_ ? solver_->bytes() : 0);
+}
+
 uint64_t CaseCones::bytes() const {
     return 4 * (uint64_t{case_begin_.capacity()} + case_clauses_.capacity() + rank_.capacity() + var_begin_.capacity() +
                 var_clauses_.capacity() + hard_begin_.capacity() + hard_clauses_.capacity() + clause_seen_.capacity() +

@@ -14,10 +14,13 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "encoder/cnf.h"
+#include "encoder/sat.h"
 
 namespace gr1x::encoder {
 
@@ -43,6 +46,45 @@ private:
     // Per clause and per variable: the number of the cone() call that last visited it.
     std::vector<uint32_t> clause_seen_, var_seen_;
     uint32_t visit_ = 0;
+};
+
+// Asks cases of their cones, on one solver that holds the cones asked so far and is made
+// anew after every kCasesPerSolver cases: every refutation leaves a learnt clause that the
+// later cases may have to visit, and a solver per case would pay MiniSat's set-up and each
+// shared definition every time.
+class CaseRefuter {
+public:
+    // Per group of a cone: not assumed (refined away, or the one being tried), assumed, or
+    // a unit clause (known to be in every core; must stay so for the refuter's life).
+    enum class Use : uint8_t { Free, Assumed, Given };
+    static constexpr uint32_t kCasesPerSolver = 64;
+
+    CaseRefuter(const Cnf& cnf, std::span<const Lit> cases);
+
+    // Case c on its cone (and the cones asked since the solver was made), under the literals
+    // of `extra` whose variables the solver knows, each group as use(g) says. Unsatisfiable:
+    // the failed assumptions (the formula's literals: the case, extra ones, selectors), which
+    // are then unsatisfiable with the whole formula too; otherwise none, which proves nothing.
+    [[nodiscard]] std::optional<std::vector<Lit>> refute(size_t c, std::span<const Lit> extra,
+                                                         const std::function<Use(GroupId)>& use);
+    [[nodiscard]] uint64_t sat_calls() const { return calls_; }
+    [[nodiscard]] uint64_t bytes() const;
+
+private:
+    void reset();
+    Lit local(Lit l);
+
+    const Cnf* cnf_;
+    std::vector<Lit> cases_;
+    CaseCones cones_;
+    std::optional<SatSolver> solver_;
+    uint32_t asked_ = 0;             // cases asked of solver_
+    uint32_t generation_ = 0;        // of solver_: loaded_ and given_ name it
+    std::vector<int32_t> local_of_;  // per variable of the formula: solver_'s, 0 when none
+    std::vector<Var> global_of_;     // per variable of solver_ (from 1): the formula's
+    std::vector<uint32_t> loaded_;   // per clause: the generation that holds it
+    std::vector<uint32_t> unit_of_;  // per group: the generation that holds its unit clause
+    uint64_t calls_ = 0;
 };
 
 }  // namespace gr1x::encoder

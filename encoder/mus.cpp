@@ -49,10 +49,7 @@ public:
             given_.at(g) = 1;
         }
         if (options.model_rotation) index_clauses();
-        if (!options.cases.empty()) {
-            cones_ = CaseCones(cnf, options.cases);
-            local_of_.assign(cnf.num_vars() + size_t{1}, 0);
-        }
+        if (!options.cases.empty()) refuter_.emplace(cnf, options.cases);
         charge_tables();
     }
 
@@ -74,7 +71,9 @@ private:
         return options_.max_sat_calls == 0 || sat_calls() < options_.max_sat_calls;
     }
     // The shared solver's calls and the cones' (refute_case).
-    [[nodiscard]] uint64_t sat_calls() const { return (solver_ ? solver_->solve_calls() : 0) + cone_calls_; }
+    [[nodiscard]] uint64_t sat_calls() const {
+        return (solver_ ? solver_->solve_calls() : 0) + (refuter_ ? refuter_->sat_calls() : 0);
+    }
 
     // The solver of the whole formula, made on first use (with cases, only when a cone does
     // not refute its case). The groups known necessary are unit clauses there, so that no
@@ -162,60 +161,16 @@ private:
         return false;
     }
 
-    /*------------------------------------------------------------------------------------
-     | Case c on its cone alone (case_cones.h), in a solver of its own, under the working
-     | groups of the cone less `skip`. True: unsatisfiable, and then so with every clause;
-     | the shared solver is not touched, case_core_[c] is set. False proves
-     | nothing: the caller asks the whole formula. A solver per case costs what the cone
-     | costs; on the shared solver every refutation left clauses that later cases visit.
-     *----------------------------------------------------------------------------------*/
+    // Case c on its cone (case_cones.h) under the working groups less `skip`. True:
+    // unsatisfiable, case_core_[c] set; false proves nothing (the caller asks the whole formula).
     bool refute_case(size_t c, GroupId skip) {
-        const std::vector<uint32_t> cone = cones_.cone(c);
-        std::vector<Var> global{0};  // local variable -> global one
-        auto local = [&](Lit l) {
-            int32_t& v = local_of_[static_cast<size_t>(var_of(l))];
-            if (v == 0) {
-                v = static_cast<int32_t>(global.size());
-                global.push_back(var_of(l));
-            }
-            return l < 0 ? -v : v;
-        };
-        SatSolver cs;
-        std::vector<Lit> buf;
-        std::vector<GroupId> groups;
-        for (const uint32_t i : cone) {
-            const Clause& clause = cnf_.clauses()[i];
-            if (clause.group != kHard && !in_work_[clause.group]) continue;  // refined away: off
-            buf.clear();
-            for (const Lit l : clause.lits) buf.push_back(local(l));
-            if (clause.group != kHard) {
-                buf.push_back(-local(cnf_.group(clause.group).selector));
-                groups.push_back(clause.group);
-            }
-            cs.add_clause(buf);
-        }
-        std::sort(groups.begin(), groups.end());
-        groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
-        std::vector<Lit> assumptions{local(options_.cases[c])};
-        for (const Lit l : options_.assumptions)
-            if (local_of_[static_cast<size_t>(var_of(l))] != 0) assumptions.push_back(local(l));
-        for (const GroupId g : groups) {
-            const Lit sel = local(cnf_.group(g).selector);
-            if (given_[g])
-                cs.add_clause(std::vector<Lit>{sel});
-            else if (g != skip)
-                assumptions.push_back(sel);
-        }
-        const bool unsat = !cs.solve(assumptions);
-        if (unsat) {
-            std::vector<Lit> failed;
-            for (const Lit l : cs.failed_assumptions())
-                failed.push_back(l < 0 ? -global[static_cast<size_t>(-l)] : global[static_cast<size_t>(l)]);
-            case_core_[c] = groups_of(failed);
-        }
-        for (size_t v = 1; v < global.size(); ++v) local_of_[static_cast<size_t>(global[v])] = 0;
-        ++cone_calls_;
-        return unsat;
+        using Use = CaseRefuter::Use;
+        const std::optional<std::vector<Lit>> failed = refuter_->refute(c, options_.assumptions, [&](GroupId g) {
+            if (given_[g]) return Use::Given;
+            return in_work_[g] && g != skip ? Use::Assumed : Use::Free;
+        });
+        if (failed) case_core_[c] = groups_of(*failed);
+        return failed.has_value();
     }
 
     [[nodiscard]] bool still_refuted(size_t c, GroupId skip) const {
@@ -259,8 +214,7 @@ private:
         uint64_t b = heap_bytes(in_work_) + heap_bytes(critical_) + heap_bytes(given_) + heap_bytes(fixed_) +
                      heap_bytes(levels_) + heap_bytes(group_of_selector_) + heap_bytes(assume_order_) +
                      2 * (cnf_.num_vars() + uint64_t{1}) + heap_bytes(occurs_) + heap_bytes(group_clauses_) +
-                     options_.cases.size() * (sizeof(std::vector<GroupId>) + 1) + cones_.bytes() +
-                     heap_bytes(local_of_);
+                     options_.cases.size() * (sizeof(std::vector<GroupId>) + 1) + (refuter_ ? refuter_->bytes() : 0);
         for (const auto& list : occurs_) b += heap_bytes(list);
         for (const auto& list : group_clauses_) b += heap_bytes(list);
         charge_.set(b, [this] { return "in the group-MUS of " + cnf_.what() + ", before its first SAT call"; });
@@ -369,9 +323,7 @@ private:
     std::vector<GroupId> failed_;                       // the groups of the last refutation
     std::vector<std::vector<GroupId>> case_core_;       // per case: the groups of its last refutation
     std::vector<char> case_refuted_;                    // per case: case_core_ holds a refutation
-    CaseCones cones_;                                   // with cases: each case's clauses
-    uint64_t cone_calls_ = 0;                           // refute_case's SAT calls
-    std::vector<int32_t> local_of_;                     // refute_case's: global variable -> local one, 0 outside
+    std::optional<CaseRefuter> refuter_;                // with cases
     size_t last_case_ = 0;                              // the case of the last model
     MusResult result_;
 };

@@ -20,11 +20,11 @@
 // asked case by case, under each literal in turn: UNSAT iff every case is, the union of the
 // cases' failed assumptions refines, and a case whose last refutation used only groups
 // still present (and not the one being tried) is not asked again. A case is asked first
-// of its cone alone (case_cones.h), in a small solver of its own; only when the cone does
-// not refute it, of the whole formula on one shared solver. (One proof by cases on a
-// single solver would decide thousands of unrelated variables between two cases, and
-// case by case there, every refutation leaves a learnt clause that later cases visit.)
-// sat_calls counts both kinds.
+// of its cone (case_cones.h: CaseRefuter, a solver holding the cones of the last cases);
+// only when the cone does not refute it, of the whole formula on one shared solver, made
+// then. (One proof by cases on a single solver would decide thousands of unrelated
+// variables between two cases, and case by case on the whole formula, every refutation
+// leaves a learnt clause that all later cases visit.) sat_calls counts both kinds.
 #pragma once
 
 #include <cstdint>

@@ -214,7 +214,9 @@ TEST(ClosureQuery, TheMusByCasesFromSomeGroupsWithNecessaryOnesIsMinimal) {
 // Each case's cone is the least set of clauses that holds the clauses naming the negation
 // of its literal and every clause naming a defined variable of a clause in it (computed
 // here by a naive fixpoint), with the hard clauses without a case literal over the
-// variables that set names; on the whole query, the cones alone refute most cases.
+// variables that set names. Of the cases that the whole formula refutes, CaseRefuter
+// refutes nearly all on their cones, and what it names as failed is unsatisfiable with
+// the whole formula.
 TEST(CaseCones, AreTheLeastClosedSetsAndRefuteMostCases) {
     size_t cases_seen = 0, refuted = 0;
     for (const Case& c : cases(60)) {
@@ -222,6 +224,8 @@ TEST(CaseCones, AreTheLeastClosedSetsAndRefuteMostCases) {
         const Cnf& cnf = u.unrolling.encoding.cnf();
         const std::vector<Lit> lits = case_literals(u);
         CaseCones cones(cnf, lits);
+        CaseRefuter refuter(cnf, lits);
+        SatSolver whole = make_solver(cnf);
         const auto clauses = cnf.clauses();
         for (size_t k = 0; k < lits.size(); ++k) {
             std::vector<char> in(clauses.size(), 0);
@@ -254,22 +258,37 @@ TEST(CaseCones, AreTheLeastClosedSetsAndRefuteMostCases) {
                 if (in[i]) expected.push_back(i);
             const std::vector<uint32_t> cone = cones.cone(k);
             EXPECT_EQ(cone, expected) << "case " << k;
-            // The cone alone, every group on.
-            SatSolver s;
-            std::vector<Lit> buf;
-            for (const uint32_t i : cone) {
-                buf = clauses[i].lits;
-                if (clauses[i].group != kHard) buf.push_back(-cnf.group(clauses[i].group).selector);
-                s.add_clause(buf);
+            // Every group on, but one in five given and one in five free.
+            const auto failed = refuter.refute(k, {}, [&](GroupId g) {
+                return g % 5 == 0   ? CaseRefuter::Use::Given
+                       : g % 5 == 1 ? CaseRefuter::Use::Free
+                                    : CaseRefuter::Use::Assumed;
+            });
+            if (failed) {
+                std::vector<Lit> with = *failed;
+                for (const GroupId g : cnf.all_groups())
+                    if (g % 5 == 0) with.push_back(cnf.group(g).selector);
+                EXPECT_FALSE(whole.solve(with)) << "case " << k << ": the failed assumptions are satisfiable";
+                for (const Lit l : *failed) {
+                    const bool is_case = l == lits[k];
+                    const bool assumed_selector = std::any_of(
+                        cnf.groups().begin(), cnf.groups().end(),
+                        [&](const Group& gr) { return gr.selector == l && (&gr - cnf.groups().data()) % 5 >= 2; });
+                    EXPECT_TRUE(is_case || assumed_selector) << "case " << k << ": " << l << " was not assumed";
+                }
+                ++refuted;
             }
-            std::vector<Lit> assumptions = cnf.selectors(cnf.all_groups());
-            assumptions.push_back(lits[k]);
-            refuted += s.solve(assumptions) ? 0 : 1;
-            ++cases_seen;
+            std::vector<Lit> all{lits[k]};
+            for (const GroupId g : cnf.all_groups())
+                if (g % 5 != 1) all.push_back(cnf.group(g).selector);
+            if (!whole.solve(all))
+                ++cases_seen;
+            else
+                EXPECT_FALSE(failed) << "case " << k << " refuted on its cone but not on the whole formula";
         }
         EXPECT_THROW((void)cones.cone(lits.size()), std::out_of_range);
     }
-    EXPECT_GT(cases_seen, 300U);
+    EXPECT_GT(cases_seen, 300U);  // the cases the whole formula refutes
     EXPECT_GT(refuted, cases_seen * 99 / 100) << refuted << " of " << cases_seen << " cases refuted by their cone";
 }
 
