@@ -179,12 +179,13 @@ struct DeadlockGroup {
         environment.add(spec, d.input, Player::Env);
         ++count;
     }
-    // "When the robot is ... and the environment ..., no move satisfies <lines> together.",
-    // after "In 12 deadlocks: " when there are several.
+    // "When the robot is ... and the environment ..., no move satisfies <lines> together."
+    // ("... satisfies line 7." for one line), after "In 12 deadlocks: " when there are several.
     [[nodiscard]] std::string sentence(const Gr1Spec& spec, const std::string& lines) const {
+        const bool several = lines.rfind("lines ", 0) == 0;
         return (count > 1 ? "In " + std::to_string(count) + " deadlocks: w" : "W") + "hen the robot is " +
                robot.text(spec, Player::Sys) + " and the environment " + environment.text(spec, Player::Env) +
-               ", no move satisfies " + lines + " together.";
+               ", no move satisfies " + lines + (several ? " together." : ".");
     }
 };
 

@@ -356,5 +356,16 @@ TEST(ExplainWitness, FewDeadlocksAreListedOneByOne) {
     EXPECT_EQ(json_report(spec, e)["core"]["deadlocks"].size(), 4U);
 }
 
+// One line that forbids every move is named alone, without "together".
+TEST(ExplainWitness, OneLineThatForbidsEveryMoveIsNamedAlone) {
+    const Gr1Spec spec =
+        parse_spec("[INPUT]\na\n\n[OUTPUT]\npos:0...3\n\n[SYS_INIT]\npos = 3\n\n[SYS_TRANS]\na' -> pos' < 0\n",
+                   "one.structuredslugs");
+    const Explanation e = explain(spec, ExplainOptions{});
+    ASSERT_TRUE(e.explained);
+    EXPECT_EQ(witness(spec, e), std::vector<std::string>{"When the robot is with pos=3 and the environment senses a, "
+                                                         "no move satisfies line 11."});
+}
+
 }  // namespace
 }  // namespace gr1x
