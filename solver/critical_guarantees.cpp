@@ -74,6 +74,7 @@ private:
         if (budget_ == nullptr) return;
         uint64_t held = tables_bytes_;
         for (const auto& [key, r] : enumerators_) held += r.enumerator.cache_bytes() + 4 * key.size();
+        held += wins_memo_.size() * (64 + 4 * uint64_t{n_});
         budget_->check(held, [&] { return "while proving guarantees critical, " + where; });
     }
 
@@ -100,7 +101,8 @@ private:
     std::vector<Bitset> reach_;  // per start class (indices in needs_): the classes it surely reaches
     bool classes_ok_ = false;
     std::map<std::vector<uint32_t>, Replies> enumerators_;
-    std::optional<MoveEnumerator> env_moves_;  // the environment's next values under rho_e
+    std::map<std::vector<int32_t>, bool> wins_memo_;  // wins_in_one's answers for the safety being proved
+    std::optional<MoveEnumerator> env_moves_;         // the environment's next values under rho_e
     uint32_t polls_ = 0;
     uint64_t tables_bytes_ = 0;  // the index and the classes
     uint64_t work_ = 0;          // moves examined and replies looked up by the safeties' proofs
@@ -326,8 +328,13 @@ bool Prover::reply_into_win(uint32_t m, uint32_t c, const std::vector<uint32_t>&
         }
         if (!t && outside.size() < kOutsideTargets) outside.push_back(target);
     }
-    // wins_in_one enumerates again (sol and r are then stale).
-    return std::any_of(outside.begin(), outside.end(), [&](const auto& v) { return wins_in_one(v, c); });
+    // wins_in_one enumerates again (sol and r are then stale). Many moves of the class reply
+    // into the same few states outside: each is judged once per safety.
+    return std::any_of(outside.begin(), outside.end(), [&](const auto& v) {
+        const auto [it, added] = wins_memo_.try_emplace(v, false);
+        if (added) it->second = wins_in_one(v, c);
+        return it->second;
+    });
 }
 
 // Does the system, at `state` (a valuation outside the arena), have under every environment
@@ -387,6 +394,7 @@ bool Prover::safety(uint32_t c) {
     if (c >= trans_.size()) throw std::out_of_range("critical_guarantees: unknown system safety");
     check("safety " + std::to_string(c));
     if (!classes_ok_ || work_ > max_work_) return false;
+    wins_memo_.clear();
     if (a_.pruned && !current_state_part(spec_.part(Part::SysTrans)[c].formula).is_true()) return false;
     uint32_t slot = 0;
     int64_t value = 0;
