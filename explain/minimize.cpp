@@ -232,7 +232,7 @@ uint32_t delete_members(RealizabilityOracle& oracle, std::vector<bool>& core) {
     oracle.expect_subsets_of(core);
     uint32_t undecided = 0;
     for (size_t g = 0; g < core.size(); ++g) {
-        if (!core[g] || oracle.critical(g)) continue;  // a critical member is in every core
+        if (!core[g] || oracle.answer_by_critical(g)) continue;  // a critical member is in every core
         core[g] = false;
         const std::optional<bool> r = oracle.try_realizable(core);
         undecided += r ? 0 : 1;

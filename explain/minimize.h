@@ -68,6 +68,13 @@ public:
     // without it is realizable; such questions are answered without a check.
     void set_critical(std::vector<bool> critical);
     [[nodiscard]] bool critical(size_t g) const { return g < critical_.size() && critical_[g]; }
+    // critical(g), counted as a question answered by the critical groups when true ("is the
+    // set without g realizable?" of a set that holds every critical group).
+    [[nodiscard]] bool answer_by_critical(size_t g) {
+        if (!critical(g)) return false;
+        ++critical_answers_;
+        return true;
+    }
     // Questions answered so.
     [[nodiscard]] uint32_t critical_answers() const { return critical_answers_; }
     // Builds the labelled arena for the subsets of `universe` (the groups outside it

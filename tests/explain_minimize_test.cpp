@@ -91,6 +91,29 @@ TEST(MinimalCores, DeletionAndQuickXplainReturnMinimalUnrealizableSubsets) {
     EXPECT_GT(several, 3U);
 }
 
+// Deletion asks nothing about a member known critical (it is in every core): with every
+// member of a minimal core set critical, the same core comes back, each member answered by
+// the critical groups and no check spent on it.
+TEST(MinimalCores, DeletionAsksNoCheckForACriticalMember) {
+    size_t answered = 0;
+    for (const auto& c : unrealizable_cases(60)) {
+        RealizabilityOracle plain(c.spec, c.groups, SolveOptions{});
+        const MinimalCore first = minimize_core(plain, {}, MinimizeMethod::Deletion);
+        const Subset core = subset_of(c.groups, first.core);
+        std::vector<bool> critical(c.groups.size(), false);
+        for (size_t g = 0; g < c.groups.size(); ++g) critical[g] = ((core >> g) & 1U) != 0;
+        RealizabilityOracle oracle(c.spec, c.groups, SolveOptions{});
+        oracle.set_critical(critical);
+        const MinimalCore again = minimize_core(oracle, critical, MinimizeMethod::Deletion);
+        EXPECT_EQ(subset_of(c.groups, again.core), core);
+        const auto members = static_cast<uint32_t>(std::count(critical.begin(), critical.end(), true));
+        EXPECT_EQ(oracle.critical_answers(), members);
+        EXPECT_LE(oracle.checks(), 2U);  // the whole set's and the seed's, no member's
+        answered += members;
+    }
+    EXPECT_GT(answered, 60U);
+}
+
 TEST(MinimalCores, EnumerationFindsExactlyTheMinimalCores) {
     for (const auto& c : unrealizable_cases(120)) {
         const auto expected = brute_force_cores(c.spec, c.groups);
