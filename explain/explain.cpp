@@ -52,6 +52,7 @@ void fall_back_to_realizability(RealizabilityOracle& oracle, Explanation& e) {
     const MinimalCore m = minimize_core(oracle, {});
     note_undecided(m, e);
     e.core = core_of(m.core);
+    e.core_minimal = m.undecided == 0;
     e.method = "realizability";
     e.verified = true;
     e.verify_checks += m.realizability_checks;
@@ -87,6 +88,7 @@ MinimalCore trim(RealizabilityOracle& oracle, Explanation& e, bool seed_unrealiz
             "realizability checks removed sentences of the SAT core that only closed escapes the "
             "counterstrategy never needs");
     e.core = trimmed;
+    e.core_minimal = m.undecided == 0;
     return m;
 }
 

@@ -68,6 +68,9 @@ struct Explanation {
     CoreSet sat_core;        // what the group-MUS of the unrolling named
     uint32_t depth = 0;      // the unrolling depth that verified (1 for a closure)
     bool verified = false;   // phi_e -> (core + fixed context) is unrealizable
+    // Every line of the core was shown needed (the rest without it realizable); false when
+    // a check of the deletion reached its own arena's cap and kept its line.
+    bool core_minimal = false;
     uint64_t sat_calls = 0;
     uint32_t verify_checks = 0;                       // realizability checks spent verifying
     std::vector<DeadlockCase> deadlocks;              // each with the safeties that forbid every reply

@@ -373,6 +373,7 @@ nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e, const Repa
                      {"context", context},
                      {"depth", e.depth},
                      {"verified", e.verified},
+                     {"minimal", e.core_minimal},
                      {"method", e.method},
                      {"sat_calls", e.sat_calls},
                      {"realizability_checks", e.verify_checks},
@@ -398,7 +399,9 @@ nlohmann::json json_report(const Gr1Spec& spec, const Explanation& e, const Repa
         j["minimal_core"] = {{"sentences", group_sentences(e.minimal->core)},
                              {"method", method_name(e.minimal->method)},
                              {"realizability_checks", e.minimal->realizability_checks},
-                             {"plain_deletion_checks", e.minimal->plain_deletion_checks}};
+                             {"plain_deletion_checks", e.minimal->plain_deletion_checks},
+                             {"undecided", e.minimal->undecided},
+                             {"minimal", e.minimal->undecided == 0}};
     }
     if (e.all_cores) {
         nlohmann::json cores = nlohmann::json::array();

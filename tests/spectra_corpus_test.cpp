@@ -187,6 +187,12 @@ TEST_P(SpectraSpec, UnrealizableHasVerifiedCoreInUserNames) {
     ASSERT_TRUE(e.explained) << row.file;
     EXPECT_TRUE(e.verified) << row.file;
     ASSERT_TRUE(e.minimal) << row.file;
+    // Shown minimal exactly when no check of the deletion reached its cap (and a note says so).
+    const bool capped = std::any_of(e.notes.begin(), e.notes.end(), [](const std::string& n) {
+        return n.find("may not be minimal") != std::string::npos;
+    });
+    EXPECT_EQ(e.core_minimal, !capped) << row.file;
+    EXPECT_EQ(e.minimal->undecided == 0, !capped) << row.file;
     for (const GuaranteeRef& g : e.minimal->core) {
         const Provenance& p = spec->part(g.part)[g.index].provenance;
         EXPECT_EQ(p.origin, Origin::User) << row.file;

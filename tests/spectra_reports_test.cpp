@@ -57,6 +57,9 @@ TEST(SpectraReports, MinimalCoreIsNamedByGarAndCheckedByTheReference) {
     ASSERT_EQ(r.exit_code, 20) << r.output;
     const auto j = nlohmann::json::parse(r.output);
     EXPECT_TRUE(j["core"]["verified"].get<bool>());
+    EXPECT_TRUE(j["core"]["minimal"].get<bool>());  // and so it is, by the reference solver below
+    EXPECT_TRUE(j["minimal_core"]["minimal"].get<bool>());
+    EXPECT_EQ(j["minimal_core"]["undecided"].get<uint32_t>(), 0u);
     std::set<std::string> names;
     for (const auto& s : j["minimal_core"]["sentences"]) {
         const std::string name = s["name"].get<std::string>();
