@@ -102,8 +102,9 @@ bool lost_at_once(const std::vector<std::optional<Formula>>& closures, const Val
 // `unread`: variables whose value nothing in the core's game reads (no transition reads
 // their current value, no goal any value): states that differ only there are alike, so
 // replies and starts are compared without them.
+// The replies' caches and the nodes seen are charged to `budget` while it runs.
 bool answers_at_nodes(const Gr1Spec& spec, StateReplies& replies_of, const std::vector<uint32_t>& core,
-                      const Counterstrategy& cs, const encoder::ClosureQuery& query,
+                      const Counterstrategy& cs, const encoder::ClosureQuery& query, ResourceBudget* budget,
                       const std::vector<uint32_t>& unread = {}) {
     const auto closures = kept_closures(spec, cs, core);
     const auto alike = [&](Valuation v) {
@@ -111,7 +112,14 @@ bool answers_at_nodes(const Gr1Spec& spec, StateReplies& replies_of, const std::
         return v;
     };
     std::set<std::pair<Valuation, Valuation>> seen;
+    MemoryCharge held(budget);
+    const uint64_t per_node = 2 * (sizeof(Valuation) + 4 * uint64_t{spec.variables.size()}) + 48;
     for (const uint32_t q : query.nodes) {
+        if ((seen.size() & 0xff) == 0)
+            held.set(replies_of.bytes() + seen.size() * per_node, [&] {
+                return "while checking the closure at its nodes, after " + std::to_string(seen.size()) + " of " +
+                       std::to_string(query.nodes.size()) + " nodes";
+            });
         const CounterNode& node = cs.nodes[q];
         // Per node exactly: two nodes alike modulo `unread` may differ in what the spec's own
         // arena let the robot answer (a formula outside the rest reads the difference).
@@ -147,7 +155,7 @@ constexpr uint32_t kClosureShrinks = 64;  // members tried for removal by the cl
 // closure still holds modulo the variables the rest leaves unread (each such set is
 // recorded unrealizable in `oracle`); at most kClosureShrinks tries.
 CoreSet shrink_closed(const Gr1Spec& spec, const Counterstrategy& cs, const encoder::ClosureQuery& query,
-                      RealizabilityOracle& oracle, CoreSet core) {
+                      RealizabilityOracle& oracle, CoreSet core, ResourceBudget* budget) {
     std::vector<bool> keep = keep_vector(oracle.groups(), core);
     uint32_t tries = 0;
     for (size_t g = 0; g < keep.size() && tries < kClosureShrinks; ++g) {
@@ -160,7 +168,7 @@ CoreSet shrink_closed(const Gr1Spec& spec, const Counterstrategy& cs, const enco
         ++tries;
         const Gr1Spec restricted = restrict_guarantees(spec, oracle.groups(), oracle.with_idle(keep));
         StateReplies replies(restricted);
-        if (answers_at_nodes(spec, replies, core_of(oracle.groups(), keep).safety, cs, query,
+        if (answers_at_nodes(spec, replies, core_of(oracle.groups(), keep).safety, cs, query, budget,
                              unread_in_game(restricted))) {
             oracle.record(keep, false);
         } else {
@@ -254,10 +262,10 @@ ClosureOutcome explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs
     } timer{t0, e.stats.check_seconds};
     const std::vector<bool> keep = keep_vector(oracle.groups(), e.core);
     StateReplies replies(restrict_guarantees(spec, oracle.groups(), oracle.with_idle(keep)));
-    if (answers_at_nodes(spec, replies, e.core.safety, cs, query)) {
+    if (answers_at_nodes(spec, replies, e.core.safety, cs, query, budget)) {
         oracle.record(keep, false);
         out.checked = true;
-        out.closed = shrink_closed(spec, cs, query, oracle, e.core);
+        out.closed = shrink_closed(spec, cs, query, oracle, e.core, budget);
     } else {
         e.notes.push_back("the arena allows a reply the counterstrategy does not answer (internal inconsistency)");
         e.verified = false;

@@ -23,6 +23,8 @@ public:
     [[nodiscard]] std::optional<std::vector<Valuation>> successors(const Valuation& state, const Valuation& input);
     // The initial states (theta_e & theta_s) whose environment part is `input`'s.
     [[nodiscard]] std::vector<Valuation> starts(const Valuation& input);
+    // What grows with the states asked: the enumerators' caches.
+    [[nodiscard]] uint64_t bytes() const { return replies_.cache_bytes() + initial_.cache_bytes(); }
 
 private:
     // The states whose environment part is input's and system part a row of `sol`.

@@ -177,11 +177,12 @@ TEST(CriticalGuarantees, UnknownConjunctsAreRefused) {
 // StateReplies gives, at every state and move of the (unpruned) arena, exactly its edges,
 // and per initial input exactly its initial states.
 TEST(StateReplies, AreTheArenasEdgesAndStarts) {
-    size_t moves = 0;
+    size_t moves = 0, grew = 0;
     for (uint64_t seed = 1; seed <= 400; ++seed) {
         const Gr1Spec spec = seed % 2 == 0 ? test::random_spec(seed, {}) : map_spec(seed, InitSemantics::All);
         const Arena a = build_arena(spec, ArenaOptions{});
         StateReplies replies(spec);
+        const uint64_t before = replies.bytes();  // what the closure check charges grows with the states asked
         for (uint32_t s = 0; s < a.num_states(); ++s)
             for (uint32_t m = a.move_begin[s]; m < a.move_begin[s + 1]; ++m) {
                 std::set<Valuation> expected;
@@ -200,8 +201,11 @@ TEST(StateReplies, AreTheArenasEdgesAndStarts) {
             const auto got = replies.starts(a.state(a.init_group_states[a.init_group_begin[g]]));
             EXPECT_EQ(std::set<Valuation>(got.begin(), got.end()), expected) << "seed " << seed << " group " << g;
         }
+        EXPECT_GE(replies.bytes(), before);
+        grew += replies.bytes() > before ? 1 : 0;
     }
     EXPECT_GT(moves, 10000U);
+    EXPECT_GT(grew, 300U);
 }
 
 }  // namespace
