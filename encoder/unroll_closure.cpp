@@ -1,5 +1,6 @@
 #include "encoder/unroll_closure.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -243,6 +244,14 @@ private:
 };
 
 }  // namespace
+
+std::vector<Lit> case_literals(const ClosureUnrolling& u) {
+    std::vector<Lit> out = u.node_lit;
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    if (u.init_world != 0) out.push_back(u.init_world);
+    return out;
+}
 
 ClosureUnrolling unroll_closure(const Gr1Spec& spec, const Counterstrategy& cs, const ClosureQuery& query,
                                 const UnrollOptions& options, ResourceBudget* budget) {

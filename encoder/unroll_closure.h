@@ -55,6 +55,10 @@ struct ClosureUnrolling {
     Lit init_world = 0;               // 0 without initial nodes
 };
 
+// The literals of the query's cases, each once (MusOptions::cases): the distinct n[q], then
+// the initial world if there is one.
+[[nodiscard]] std::vector<Lit> case_literals(const ClosureUnrolling& u);
+
 // Throws std::invalid_argument on unknown node ids, a set N that is not closed under
 // successors, an empty N without an initial world, or an initial node whose input is not x0.
 [[nodiscard]] ClosureUnrolling unroll_closure(const Gr1Spec& spec, const Counterstrategy& cs, const ClosureQuery& query,

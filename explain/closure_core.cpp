@@ -217,10 +217,7 @@ ClosureOutcome explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs
     const encoder::Cnf& cnf = u.unrolling.encoding.cnf();
     count_query(e, cnf.clauses().size());
     encoder::MusOptions mo;  // the query is one case per node (and the initial world)
-    mo.cases = u.node_lit;
-    std::sort(mo.cases.begin(), mo.cases.end());
-    mo.cases.erase(std::unique(mo.cases.begin(), mo.cases.end()), mo.cases.end());
-    if (u.init_world != 0) mo.cases.push_back(u.init_world);
+    mo.cases = encoder::case_literals(u);
     std::set<GuaranteeRef> critical;  // in every core: the MUS need not try them
     for (size_t k = 0; k < oracle.groups().size(); ++k)
         if (oracle.critical(k)) critical.insert(oracle.groups()[k]);

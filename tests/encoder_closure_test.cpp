@@ -139,10 +139,7 @@ TEST(ClosureQuery, TheMusByCasesAndAsOneQueryIsMinimal) {
         const ClosureUnrolling u = unroll_closure(c.spec, c.cs, c.query);
         const Cnf& cnf = u.unrolling.encoding.cnf();
         MusOptions by_cases;
-        by_cases.cases = u.node_lit;
-        std::sort(by_cases.cases.begin(), by_cases.cases.end());
-        by_cases.cases.erase(std::unique(by_cases.cases.begin(), by_cases.cases.end()), by_cases.cases.end());
-        if (u.init_world != 0) by_cases.cases.push_back(u.init_world);
+        by_cases.cases = case_literals(u);
         for (const MusOptions& o : {MusOptions{}, by_cases}) {
             const MusResult m = group_mus(cnf, o);
             ASSERT_TRUE(m.unsat);
@@ -158,15 +155,6 @@ TEST(ClosureQuery, TheMusByCasesAndAsOneQueryIsMinimal) {
         }
     }
     EXPECT_GT(nonempty, 60U);
-}
-
-// The case literals of a closure query, as explain asks its group-MUS.
-std::vector<Lit> case_literals(const ClosureUnrolling& u) {
-    std::vector<Lit> out = u.node_lit;
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    if (u.init_world != 0) out.push_back(u.init_world);
-    return out;
 }
 
 // From random starting groups under which no node escapes, with the groups that every
