@@ -158,7 +158,8 @@ std::optional<std::vector<Lit>> CaseRefuter::refute(size_t c, std::span<const Li
         }
     }
     for (const Lit l : extra)
-        if (local_of_[static_cast<size_t>(var_of(l))] != 0) assumptions.push_back(local(l));
+        if (static_cast<size_t>(var_of(l)) < local_of_.size() && local_of_[static_cast<size_t>(var_of(l))] != 0)
+            assumptions.push_back(local(l));
     assumptions.push_back(local(cases_.at(c)));  // last: its refutation's learnt clause asserts its negation
     if (solver_->solve(assumptions)) return std::nullopt;
     std::vector<Lit> failed;

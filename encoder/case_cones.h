@@ -79,7 +79,7 @@ private:
     CaseCones cones_;
     std::optional<SatSolver> solver_;
     uint32_t asked_ = 0;             // cases asked of solver_
-    uint32_t generation_ = 0;        // of solver_: loaded_ and given_ name it
+    uint32_t generation_ = 0;        // of solver_: loaded_ and unit_of_ name it
     std::vector<int32_t> local_of_;  // per variable of the formula: solver_'s, 0 when none
     std::vector<Var> global_of_;     // per variable of solver_ (from 1): the formula's
     std::vector<uint32_t> loaded_;   // per clause: the generation that holds it

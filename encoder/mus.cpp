@@ -170,6 +170,7 @@ private:
             return in_work_[g] && g != skip ? Use::Assumed : Use::Free;
         });
         if (failed) case_core_[c] = groups_of(*failed);
+        if (refuter_->sat_calls() % CaseRefuter::kCasesPerSolver == 0) charge_tables();  // its solver grew
         return failed.has_value();
     }
 
@@ -209,7 +210,7 @@ private:
             model_[static_cast<size_t>(v)] = solver_->model_value(v) ? 1 : 0;
     }
 
-    // The search's own tables: per variable, per literal, per group, per case.
+    // The search's own tables: per variable, per literal, per group, per case; the cones' solver.
     void charge_tables() {
         uint64_t b = heap_bytes(in_work_) + heap_bytes(critical_) + heap_bytes(given_) + heap_bytes(fixed_) +
                      heap_bytes(levels_) + heap_bytes(group_of_selector_) + heap_bytes(assume_order_) +
@@ -217,7 +218,9 @@ private:
                      options_.cases.size() * (sizeof(std::vector<GroupId>) + 1) + (refuter_ ? refuter_->bytes() : 0);
         for (const auto& list : occurs_) b += heap_bytes(list);
         for (const auto& list : group_clauses_) b += heap_bytes(list);
-        charge_.set(b, [this] { return "in the group-MUS of " + cnf_.what() + ", before its first SAT call"; });
+        charge_.set(b, [this] {
+            return "in the group-MUS of " + cnf_.what() + ", after " + std::to_string(sat_calls()) + " SAT calls";
+        });
     }
 
     void index_clauses() {
