@@ -32,16 +32,16 @@ CaseCones::CaseCones(const Cnf& cnf, std::span<const Lit> cases) : cnf_(&cnf) {
     uint32_t defined = 0;
     for (Var v = 1; static_cast<uint32_t>(v) <= cnf.num_vars(); ++v)
         if (cnf.defined(v)) rank_[static_cast<size_t>(v)] = defined++;
-    std::vector<char> is_case(vars, 0);
-    for (const Lit l : cases)
-        if (static_cast<uint32_t>(var_of(l)) <= cnf.num_vars()) is_case[static_cast<size_t>(var_of(l))] = 1;
+    auto is_case = [&](Lit l) {  // a literal of a case's variable, either sign
+        const size_t v = static_cast<size_t>(var_of(l));
+        return case_of[2 * v] != kNone || case_of[2 * v + 1] != kNone;
+    };
     std::vector<std::pair<uint32_t, uint32_t>> by_case, by_var, by_hard;
     const auto clauses = cnf.clauses();
     for (uint32_t i = 0; i < clauses.size(); ++i) {
         const auto& lits = clauses[i].lits;
-        const bool domain = clauses[i].group == kHard && std::none_of(lits.begin(), lits.end(), [&](Lit l) {
-                                return is_case[static_cast<size_t>(var_of(l))] != 0;
-                            });
+        const bool domain =
+            clauses[i].group == kHard && std::none_of(lits.begin(), lits.end(), [&](Lit l) { return is_case(l); });
         for (const Lit l : lits) {
             const auto v = static_cast<uint32_t>(var_of(l));
             if (const uint32_t c = case_of[index(l)]; c != kNone) by_case.emplace_back(c, i);

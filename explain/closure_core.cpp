@@ -114,10 +114,11 @@ bool answers_at_nodes(const Gr1Spec& spec, StateReplies& replies_of, const std::
     std::set<std::pair<Valuation, Valuation>> seen;
     MemoryCharge held(budget);
     const uint64_t per_node = 2 * (sizeof(Valuation) + 4 * uint64_t{spec.variables.size()}) + 48;
-    for (const uint32_t q : query.nodes) {
-        if ((seen.size() & 0xff) == 0)
+    for (size_t k = 0; k < query.nodes.size(); ++k) {
+        const uint32_t q = query.nodes[k];
+        if ((k & 0xff) == 0)
             held.set(replies_of.bytes() + seen.size() * per_node, [&] {
-                return "while checking the closure at its nodes, after " + std::to_string(seen.size()) + " of " +
+                return "while checking the closure at its nodes, after " + std::to_string(k) + " of " +
                        std::to_string(query.nodes.size()) + " nodes";
             });
         const CounterNode& node = cs.nodes[q];
