@@ -39,12 +39,22 @@ std::vector<uint32_t> user_initial_conditions(const Gr1Spec& spec) {
     return out;
 }
 
+namespace {
+constexpr uint64_t kStatesFactor = 16;
+constexpr uint64_t kLeastBytes = uint64_t{64} << 20;
+uint64_t states_cap(const Explanation& e) {
+    return kStatesFactor * std::max<uint64_t>(e.result.stats.states, 1U << 12);
+}
+}  // namespace
+
 FocusLimits focus_limits(const Explanation& e, size_t groups) {
-    constexpr uint64_t kFactor = 16;
-    constexpr uint64_t kLeastBytes = uint64_t{64} << 20;
-    const uint64_t checks = std::max<uint64_t>(groups, kFactor);
-    return {kFactor * std::max<uint64_t>(e.result.stats.states, 1U << 12),
-            std::max(kLeastBytes, checks * e.result.stats.arena_bytes)};
+    const uint64_t checks = std::max<uint64_t>(groups, kStatesFactor);
+    return {states_cap(e), std::max(kLeastBytes, checks * e.result.stats.arena_bytes)};
+}
+
+FocusLimits check_cap(const Explanation& e, size_t groups) {
+    const uint64_t factor = std::max<uint64_t>(groups, 64);
+    return {states_cap(e), std::max(kLeastBytes, factor * e.result.stats.arena_bytes)};
 }
 
 size_t core_size(const CoreSet& core) { return core.safety.size() + core.init.size() + core.goals.size(); }

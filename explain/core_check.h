@@ -22,6 +22,10 @@ std::vector<uint32_t> user_initial_conditions(const Gr1Spec& spec);
 // bytes one that grows with the checks expected (one per group); beyond, checks rebuild
 // their arenas (each as small as the verdict-only solve makes it).
 FocusLimits focus_limits(const Explanation& e, size_t groups);
+// The most a check's own arena may hold (RealizabilityOracle::set_check_cap), with `groups`
+// guarantee groups: 16 times the whole spec's states, and in bytes its arena's times the
+// groups, at least 64 (a subset of the guarantees leaves the robot more replies per state).
+FocusLimits check_cap(const Explanation& e, size_t groups);
 // The number of conjuncts a core names.
 size_t core_size(const CoreSet& core);
 

@@ -44,8 +44,10 @@ CoreSet coarse_core(const Gr1Spec& spec, const Diagnosis& d) {
 void note_undecided(const MinimalCore& m, Explanation& e) {
     if (m.undecided == 0) return;
     e.notes.push_back(std::to_string(m.undecided) +
-                      " realizability check(s) reached the cap of a check's own arena (16 times the spec's states "
-                      "or its memory): their lines are kept, so the core is unrealizable but may not be minimal");
+                      " realizability check(s) reached the cap of a check's own arena (16 times the spec's states, or "
+                      "its arena's memory times the number of guarantees and at least 64 times) or the run's "
+                      "--max-states or --max-memory: their lines are kept, so the core is unrealizable but may not "
+                      "be minimal");
 }
 
 void fall_back_to_realizability(RealizabilityOracle& oracle, Explanation& e) {
@@ -76,7 +78,7 @@ MinimalCore trim(RealizabilityOracle& oracle, Explanation& e, bool seed_unrealiz
         if (!r)
             e.notes.push_back(
                 "the closure's core is unrealizable by construction; the check that confirms it "
-                "reached the cap of a check's own arena");
+                "reached the cap of a check's own arena or a limit of the run");
         e.verified = !r.value_or(false);
         if (!e.verified) {
             e.notes.push_back("the closure's core is realizable (internal inconsistency)");
@@ -191,7 +193,7 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
     SolveOptions oo = oracle_options(options.solve);
     oo.init = init;
     RealizabilityOracle oracle(spec, guarantee_groups(spec, init), oo, &budget);
-    oracle.set_check_cap(focus_limits(e, oracle.groups().size()));
+    oracle.set_check_cap(check_cap(e, oracle.groups().size()));
     const std::vector<bool> all(oracle.groups().size(), true);
     oracle.record(all, false);
     auto t0 = std::chrono::steady_clock::now();

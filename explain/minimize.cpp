@@ -109,7 +109,7 @@ std::optional<bool> RealizabilityOracle::try_realizable(const std::vector<bool>&
     } uncap{capped_ = true};
     try {
         return realizable(keep);
-    } catch (const OwnCapReached&) {  // a limit of the run still stops the explanation
+    } catch (const OwnCapReached&) {  // the run's deadline still stops the explanation
         return std::nullopt;
     }
 }
@@ -160,7 +160,7 @@ bool RealizabilityOracle::solve_directly(const std::vector<bool>& keep) {
     ++arena_builds_;
     const Gr1Spec restricted = restrict_guarantees(spec_, groups_, keep);
     ResourceBudget budget = budget_ != nullptr ? *budget_ : ResourceBudget(limits_of(options_));
-    if (capped_) budget = budget.within(check_cap_->states, check_cap_->bytes);
+    if (capped_) budget = budget.within(check_cap_->states, check_cap_->bytes, true);
     return solve(restricted, options_, budget).realizable;
 }
 

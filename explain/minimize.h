@@ -55,8 +55,8 @@ public:
     // Is the spec restricted to `keep` realizable?
     bool realizable(const std::vector<bool>& keep);
     // The same, or nullopt when the check's own arena would exceed the check cap
-    // (set_check_cap, where it is below the run's limits; a limit of the run, --timeout or a
-    // smaller --max-states or --max-memory, still throws ResourceLimit).
+    // (set_check_cap) or the run's --max-states or --max-memory; the deadline of the run
+    // (--timeout) still throws ResourceLimit.
     std::optional<bool> try_realizable(const std::vector<bool>& keep);
     // The most a check's own arena may hold for try_realizable (default: no cap of its own).
     void set_check_cap(const FocusLimits& cap) { check_cap_ = cap; }

@@ -78,15 +78,18 @@ public:
     }
     // The same budget with at most `states` states per arena and at most `bytes` held or
     // allocated beyond what it holds now (a nested phase's own caps). Where a cap is below
-    // the limit of the run, reaching it throws OwnCapReached.
-    [[nodiscard]] ResourceBudget within(uint64_t states, uint64_t bytes) const {
+    // the limit of the run, reaching it throws OwnCapReached. With `run_limits_too`, the
+    // run's limits of states and memory are such caps as well (for a phase that can give
+    // up): only the deadline still stops the run.
+    [[nodiscard]] ResourceBudget within(uint64_t states, uint64_t bytes, bool run_limits_too = false) const {
         ResourceBudget b = *this;
-        if (states < b.limits_.max_states) {
-            b.limits_.max_states = states;
+        if (states < b.limits_.max_states || run_limits_too) {
+            b.limits_.max_states = std::min(states, b.limits_.max_states);
             b.capped_states_ = true;
         }
-        if (bytes < b.limits_.max_memory_bytes - std::min(held_, b.limits_.max_memory_bytes)) {
-            b.limits_.max_memory_bytes = held_ + bytes;
+        const uint64_t room = b.limits_.max_memory_bytes - std::min(held_, b.limits_.max_memory_bytes);
+        if (bytes < room || run_limits_too) {
+            b.limits_.max_memory_bytes = held_ + std::min(bytes, room);
             b.capped_memory_ = true;
         }
         return b;

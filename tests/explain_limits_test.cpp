@@ -2,8 +2,10 @@
 // their solvers and group-MUSes and the realizability checks of its core are charged to
 // the same --max-memory as the solve. Each test runs one command at growing limits (x 1.2 from 64 KiB): some limit lets
 // the solve through and stops in the phase named (exit 3, the phase and how far in the
-// message), and every limit that lets the command finish gives the answer of the command
-// without a limit (the account does not change answers).
+// message) or, for the realizability checks, makes them give up (their lines kept, the core
+// then not shown minimal), and the smallest limit that lets the command finish with every
+// check decided gives the answer of the command without a limit (the account does not
+// change answers).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -72,18 +74,48 @@ std::string answer_of(const std::string& output) {
     return a.dump(1);
 }
 
-// The command's answer at the smallest limit that lets it finish, and without a limit.
+// Whether explain's JSON says its core is not shown minimal (a check gave up at a limit).
+bool not_shown_minimal(const std::string& output) {
+    const auto j = nlohmann::json::parse(output, nullptr, false);
+    return !j.is_discarded() && j.contains("core") && j["core"].is_object() && j["core"].contains("minimal") &&
+           !j["core"]["minimal"].get<bool>();
+}
+
+// The command's answer at the smallest limit that lets it finish (with every check of the
+// core decided), and without a limit.
 void same_answer(const std::vector<Run>& runs, const std::string& args) {
     for (const Run& r : runs) {
         if (r.result.exit_code == 3) continue;
         const auto limited =
             test::run_command(test::gr1x_binary() + " " + args + " --max-memory " + std::to_string(r.limit), false);
+        if (not_shown_minimal(limited.output)) continue;
         const auto unlimited = test::run_command(test::gr1x_binary() + " " + args, false);
         EXPECT_EQ(limited.exit_code, unlimited.exit_code);
         EXPECT_EQ(answer_of(limited.output), answer_of(unlimited.output)) << "at " << r.limit << " bytes";
         return;
     }
     ADD_FAILURE() << "no limit let the command finish";
+}
+
+// The realizability checks that trim or minimize a core give up at the run's --max-memory
+// (the line is kept, and a note and core.minimal say so): some limit lets the command
+// finish that way, its core still verified. Every run is exit 3 or `answer`.
+void checks_give_up(const std::vector<Run>& runs, const std::string& args, int answer) {
+    bool found = false;
+    for (const Run& r : runs) {
+        EXPECT_TRUE(r.result.exit_code == 3 || r.result.exit_code == answer)
+            << r.limit << " bytes: exit " << r.result.exit_code << "\n"
+            << r.result.output;
+        if (found || r.result.exit_code != answer) continue;
+        const auto out =
+            test::run_command(test::gr1x_binary() + " " + args + " --max-memory " + std::to_string(r.limit), false);
+        if (!not_shown_minimal(out.output)) continue;
+        found = true;
+        const auto j = nlohmann::json::parse(out.output);
+        EXPECT_TRUE(j["core"]["verified"].get<bool>()) << out.output;
+        EXPECT_NE(out.output.find("or the run's --max-states or --max-memory"), std::string::npos) << out.output;
+    }
+    EXPECT_TRUE(found) << "no limit made a realizability check give up";
 }
 
 TEST(ExplainLimits, TheReactiveUnrollingItsSolverAndItsMusAreCounted) {
@@ -102,15 +134,14 @@ TEST(ExplainLimits, TheRealizabilityChecksOfMinimizeAreCounted) {
     // the spec's own arena (solver/critical_guarantees.h), so minimizing it needs no check.
     const std::string args = "explain --json --minimize " + grid("deadlock");
     const auto runs = scan(args);
-    const std::string check = stop_in(runs, "(in realizability check ", 20);
-    EXPECT_NE(check.find("of the explanation)"), std::string::npos) << check;
+    checks_give_up(runs, args, 20);
     same_answer(runs, args);
 }
 
 TEST(ExplainLimits, TheDeadlockExplanationsChecksAreCounted) {
     const std::string args = "explain --json --fixes 0 " + grid("deadlock");
     const auto runs = scan(args);
-    stop_in(runs, "(in realizability check ", 20);
+    checks_give_up(runs, args, 20);
     same_answer(runs, args);
 }
 

@@ -195,9 +195,11 @@ TEST(MinimalCores, EnumerationFindsEveryInterchangeableCore) {
 
 // Deletion whose checks reach the oracle's check cap keeps those members and counts them:
 // with a cap of one state most checks are undecided, and the result stays unrealizable.
-// Without the cap the result is a minimal core; a limit of the run below the cap still stops it.
+// Without the cap the result is a minimal core. The run's own --max-states below the cap
+// makes such checks undecided as well; only its deadline stops the deletion.
 TEST(MinimalCores, ChecksBeyondTheirCapKeepTheirMembersAndSaySo) {
     size_t undecided_cases = 0;
+    size_t undecided_by_run_limit = 0;
     size_t stopped = 0;
     for (const auto& c : unrealizable_cases(40)) {
         const auto cores = brute_force_cores(c.spec, c.groups);
@@ -211,22 +213,31 @@ TEST(MinimalCores, ChecksBeyondTheirCapKeepTheirMembersAndSaySo) {
         const MinimalCore f = minimize_core(free, {});
         EXPECT_EQ(f.undecided, 0U);
         EXPECT_TRUE(cores.count(subset_of(c.groups, f.core)));
-        SolveOptions small;  // the run's own limit below the cap: it stops the deletion
+        SolveOptions small;  // the run's own limit below the cap: the checks are undecided
         small.max_states = 1;
         RealizabilityOracle limited(c.spec, c.groups, small);
         limited.set_check_cap({1000, uint64_t{1} << 40});
         limited.record(std::vector<bool>(c.groups.size(), true), false);
+        const MinimalCore l = minimize_core(limited, {});
+        EXPECT_FALSE(realizable_direct(c.spec, c.groups, subset_of(c.groups, l.core)));
+        undecided_by_run_limit += l.undecided > 0 ? 1 : 0;
+        SolveOptions late;  // a deadline already passed stops the deletion
+        late.deadline = Deadline::after(0);
+        RealizabilityOracle timed(c.spec, c.groups, late);
+        timed.set_check_cap({1000, uint64_t{1} << 40});
+        timed.record(std::vector<bool>(c.groups.size(), true), false);
         bool threw = false;
         try {
-            (void)minimize_core(limited, {});
+            (void)minimize_core(timed, {});
         } catch (const OwnCapReached&) {
-            ADD_FAILURE() << "the run's limit was taken for the check's cap";
+            ADD_FAILURE() << "the run's deadline was taken for the check's cap";
         } catch (const ResourceLimit&) {
             threw = true;
         }
         stopped += threw ? 1 : 0;
     }
     EXPECT_GT(undecided_cases, 20U);
+    EXPECT_GT(undecided_by_run_limit, 20U);
     EXPECT_GT(stopped, 20U);
 }
 

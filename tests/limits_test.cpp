@@ -235,5 +235,38 @@ TEST(Limits, SolveStopsAtAPassedDeadline) {
     }
 }
 
+// A nested phase's caps (ResourceBudget::within): a cap below the run's limit throws
+// OwnCapReached, the run's own limit ResourceLimit; with run_limits_too the run's limits of
+// states and memory are caps as well, and only the deadline still stops the run.
+TEST(Limits, ANestedPhaseGivesUpAtItsCapsAndWithRunLimitsTooAtTheRunsToo) {
+    const auto how_far = [] { return std::string("in the test"); };
+    const auto thrown = [&](const ResourceBudget& b, uint64_t states, uint64_t bytes) -> std::string {
+        try {
+            b.check_states(states, how_far);
+            b.check(bytes, how_far);
+        } catch (const OwnCapReached&) {
+            return "cap";
+        } catch (const ResourceLimit&) {
+            return "limit";
+        }
+        return "none";
+    };
+    const ResourceBudget run(ResourceLimits{100, 1000, std::nullopt});
+    EXPECT_EQ(thrown(run.within(10, 100), 11, 0), "cap");
+    EXPECT_EQ(thrown(run.within(10, 100), 0, 101), "cap");
+    EXPECT_EQ(thrown(run.within(10, 100), 10, 100), "none");
+    EXPECT_EQ(thrown(run.within(1000, 1U << 20), 101, 0), "limit");  // caps above the run's limits
+    EXPECT_EQ(thrown(run.within(1000, 1U << 20), 0, 1001), "limit");
+    EXPECT_EQ(thrown(run.within(1000, 1U << 20, true), 101, 0), "cap");
+    EXPECT_EQ(thrown(run.within(1000, 1U << 20, true), 0, 1001), "cap");
+    EXPECT_EQ(thrown(run.within(1000, 1U << 20, true), 100, 1000), "none");
+    ResourceBudget holding(ResourceLimits{100, 1000, std::nullopt});
+    holding.hold(900);  // the room left is 100 bytes
+    EXPECT_EQ(thrown(holding.within(1000, 1U << 20, true), 0, 101), "cap");
+    EXPECT_EQ(thrown(holding.within(1000, 1U << 20, true), 0, 100), "none");
+    const ResourceBudget late(ResourceLimits{100, 1000, Deadline::after(0)});
+    EXPECT_EQ(thrown(late.within(10, 100, true), 0, 0), "limit");
+}
+
 }  // namespace
 }  // namespace gr1x
