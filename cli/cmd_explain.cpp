@@ -101,6 +101,7 @@ Command add_explain(CLI::App& app) {
                 eo.all_cores = o->all_cores;
                 eo.coarse = o->coarse;
                 eo.dump_cnf_dir = o->dump_cnf;
+                eo.every_variable = !o->html.empty();  // the report draws every value
                 // One account for the explanation, its repair suggestions and its reports.
                 ResourceBudget budget(limits_of(eo.solve));
                 const Explanation e = explain(spec, eo, &budget);

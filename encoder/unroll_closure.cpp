@@ -21,6 +21,7 @@ public:
           options_(options),
           env_(variables_of(spec.variables, Player::Env)),
           sys_(variables_of(spec.variables, Player::Sys)),
+          compared_(compared_variables(sys_, cs.dropped_vars)),
           out_{Unrolling{Encoding(spec.variables), {}, 1}, {}, {}, 0} {
         check();
     }
@@ -58,21 +59,34 @@ private:
         for (const uint32_t q : query_.initial) {
             if (q >= cs_.nodes.size()) throw std::invalid_argument("unroll_closure: unknown initial node");
             for (const uint32_t x : env_)
-                if (!query_.initial_input || cs_.nodes[q].state.at(x) != query_.initial_input->at(x))
+                if (!query_.initial_input || (cs_.nodes[q].state.at(x) != query_.initial_input->at(x) && !dropped(x)))
                     throw std::invalid_argument("unroll_closure: an initial node's input is not the initial input");
         }
     }
 
     // The system part of a valuation.
+    // The system variables that tell states apart: all but those the counterstrategy's
+    // states do not carry (Counterstrategy::dropped_vars).
+    static std::vector<uint32_t> compared_variables(std::vector<uint32_t> sys, const std::vector<uint32_t>& dropped) {
+        std::erase_if(sys, [&](uint32_t y) { return std::binary_search(dropped.begin(), dropped.end(), y); });
+        return sys;
+    }
+
+    [[nodiscard]] bool dropped(uint32_t v) const {
+        return std::binary_search(cs_.dropped_vars.begin(), cs_.dropped_vars.end(), v);
+    }
+
     [[nodiscard]] Valuation reply_of(const Valuation& v) const {
         Valuation r;
-        for (const uint32_t y : sys_) r.push_back(v.at(y));
+        for (const uint32_t y : compared_) r.push_back(v.at(y));
         return r;
     }
 
-    // A clause "the system part at `step` is not `reply`", with extra literals in front.
+    // A clause "the system part at `step` is not `reply`" (on the compared variables), with
+    // extra literals in front.
     std::vector<Lit> differs(std::vector<Lit> head, const Valuation& reply, uint32_t step) {
-        for (size_t k = 0; k < sys_.size(); ++k) head.push_back(-enc().value_literal(sys_[k], reply[k], step));
+        for (size_t k = 0; k < compared_.size(); ++k)
+            head.push_back(-enc().value_literal(compared_[k], reply[k], step));
         return head;
     }
 
@@ -231,6 +245,7 @@ private:
     const ClosureQuery& query_;
     const UnrollOptions& options_;
     std::vector<uint32_t> env_, sys_;
+    std::vector<uint32_t> compared_;  // sys_ less the counterstrategy's dropped variables
     ClosureUnrolling out_;
     std::vector<CompiledFormula> compiled_;                                 // per SysTrans conjunct
     std::map<uint32_t, std::map<int64_t, std::vector<uint32_t>>> guarded_;  // guard slot -> value -> conjuncts

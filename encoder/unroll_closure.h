@@ -13,7 +13,8 @@
 //          guarded by a known value (`region = r -> ...`) are looked at only where the guard
 //          holds, so the CNF follows the nodes, not nodes x conjuncts;
 //   hard   n[q] -> the reply is that of no successor of q (a deadlock node has none, so
-//          any legal reply there is an escape).
+//          any legal reply there is an escape), compared on the variables the states carry
+//          (not on Counterstrategy::dropped_vars).
 // With UnrollOptions::lost_replies_closed (the counterstrategy omits the replies into lost
 // states), also, in c's group, n[q] -> c's lost-reply closure (encoder/unroll.h) at the
 // state the reply leads to, and init -> the closure at the start: such replies and starts
@@ -46,6 +47,8 @@ struct ClosureQuery {
     std::vector<uint32_t> nodes;             // N: counterstrategy node ids, closed under successors
     std::optional<Valuation> initial_input;  // x0 (full length; the environment part is read); none: no initial world
     std::vector<uint32_t> initial;           // I: nodes whose states are the starts (x0, y) answered
+    // The initial nodes' states agree with x0 on the environment variables, but on the
+    // counterstrategy's dropped ones (a placeholder there; x0 holds real values).
 };
 
 struct ClosureUnrolling {

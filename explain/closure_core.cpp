@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <set>
+#include <stdexcept>
 
 #include "encoder/mus.h"
 #include "encoder/sat.h"
@@ -31,6 +32,30 @@ std::vector<uint32_t> smallest_start(const Counterstrategy& cs, const NodeGraph&
         if (best.empty() || r.size() < best.size()) best = std::move(r);
     }
     return best;
+}
+
+// The initial node's state with its input made real: the counterstrategy's states hold a
+// placeholder in the inputs left out (Counterstrategy::dropped_vars), which an environment
+// initial condition may read; they get values that satisfy theta_e with the rest, by SAT.
+// Any such values do: no system initial condition reads them (SolveOptions::
+// counterstrategy_without_unread), nor anything after the start.
+Valuation real_initial_input(const Gr1Spec& spec, const Counterstrategy& cs, Valuation state, ResourceBudget* budget) {
+    std::vector<uint32_t> free;
+    for (const uint32_t v : cs.dropped_vars)
+        if (spec.variables[v].player == Player::Env) free.push_back(v);
+    if (free.empty()) return state;
+    encoder::Encoding env(spec.variables);
+    env.cnf().charge_to(budget, "the initial input");
+    for (const auto& c : spec.part(Part::EnvInit)) env.add(c.formula, 0);
+    env.ensure_step(0);
+    std::vector<encoder::Lit> fixed;
+    for (const uint32_t v : variables_of(spec.variables, Player::Env))
+        if (!std::binary_search(free.begin(), free.end(), v)) fixed.push_back(env.value_literal(v, state[v], 0));
+    encoder::SatSolver solver = encoder::make_solver(env.cnf(), budget);
+    if (!solver.solve(fixed)) throw std::logic_error("the counterstrategy's initial input satisfies no theta_e");
+    const Valuation x = env.decode(solver, 0);
+    for (const uint32_t v : free) state[v] = x[v];
+    return state;
 }
 
 // An input x with theta_e(x) that theta_s allows no start for (env-all-sys-exists: the
@@ -101,7 +126,8 @@ bool lost_at_once(const std::vector<std::optional<Formula>>& closures, const Val
 // count as answered.
 // `unread`: variables whose value nothing in the core's game reads (no transition reads
 // their current value, no goal any value): states that differ only there are alike, so
-// replies and starts are compared without them.
+// replies and starts are compared without them, as without the variables the
+// counterstrategy's states do not carry (Counterstrategy::dropped_vars).
 // The replies' caches and the nodes seen are charged to `budget` while it runs.
 bool answers_at_nodes(const Gr1Spec& spec, StateReplies& replies_of, const std::vector<uint32_t>& core,
                       const Counterstrategy& cs, const encoder::ClosureQuery& query, ResourceBudget* budget,
@@ -109,6 +135,7 @@ bool answers_at_nodes(const Gr1Spec& spec, StateReplies& replies_of, const std::
     const auto closures = kept_closures(spec, cs, core);
     const auto alike = [&](Valuation v) {
         for (const uint32_t u : unread) v[u] = 0;
+        for (const uint32_t u : cs.dropped_vars) v[u] = 0;
         return v;
     };
     std::set<std::pair<Valuation, Valuation>> seen;
@@ -199,7 +226,7 @@ ClosureOutcome explain_by_closure(const Gr1Spec& spec, const Counterstrategy& cs
         query.initial = cs.initial;
         query.nodes = reachable_nodes(g, cs.initial);
         if (!cs.initial.empty()) {
-            query.initial_input = cs.nodes[cs.initial.front()].state;
+            query.initial_input = real_initial_input(spec, cs, cs.nodes[cs.initial.front()].state, budget);
         } else {
             query.initial_input = input_without_start(spec, budget);
         }

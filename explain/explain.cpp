@@ -182,6 +182,8 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
     // The closure and deadlock queries read the replies into lost states as closed: the
     // arena can leave them out (most of the states of specs with `G p` guarantees).
     so.counterstrategy_without_lost_replies = options.unroll == UnrollMethod::Closure;
+    // Likewise the variables no formula reads currently: states that differ only there are one.
+    so.counterstrategy_without_unread = options.unroll == UnrollMethod::Closure && !options.every_variable;
     so.keep_arena = true;
     e.result = solve_for_explanation(spec, so, &budget);
     std::optional<Arena> arena = std::move(e.result.arena);

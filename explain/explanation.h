@@ -29,6 +29,11 @@ struct ExplainOptions {
     bool coarse = false;          // also the earlier method's highlighting
     std::string dump_cnf_dir;     // write every SAT query as DIMACS here when not empty
     uint32_t max_deadlocks = 64;  // distinct deadlocks explained at most (the rest are only listed)
+    // Keep every variable in the counterstrategy's states (the HTML report draws them all).
+    // Otherwise the closure method solves on the arena without the variables whose current
+    // value no formula reads (Counterstrategy::dropped_vars), as check does, and the
+    // witnesses leave them out.
+    bool every_variable = false;
 };
 
 // The guarantees an explanation names: system safety conjuncts, initial conditions and
@@ -69,7 +74,8 @@ struct Explanation {
     uint32_t depth = 0;      // the unrolling depth that verified (1 for a closure)
     bool verified = false;   // phi_e -> (core + fixed context) is unrealizable
     // Every line of the core was shown needed (the rest without it realizable); false when
-    // a check of the deletion reached its own arena's cap and kept its line.
+    // a check of the deletion reached its own arena's cap (or the run's limit of states or
+    // memory) and kept its line.
     bool core_minimal = false;
     uint64_t sat_calls = 0;
     uint32_t verify_checks = 0;                       // realizability checks spent verifying

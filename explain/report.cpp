@@ -87,13 +87,28 @@ std::string groups_text(const Gr1Spec& spec, const std::vector<GuaranteeRef>& gr
     return (lines.size() == 1 ? "line " : "lines ") + join(xs, ", ");
 }
 
-// "in porch, with radio" for a state; the sensors that are on for an input.
-std::string situation(const Gr1Spec& spec, const Valuation& v, Player who) {
+// The variables whose value the counterstrategy's states do not carry (Counterstrategy::
+// dropped_vars): a state's words leave them out.
+const std::vector<uint32_t>& not_carried(const Explanation& e) {
+    static const std::vector<uint32_t> none;
+    return e.result.counterstrategy ? e.result.counterstrategy->dropped_vars : none;
+}
+
+bool shown(const std::vector<uint32_t>& hidden, size_t k) {
+    return !std::binary_search(hidden.begin(), hidden.end(), static_cast<uint32_t>(k));
+}
+
+// "in porch, with radio" for a state ("with nothing on", or "in any state" when it shows
+// no variable); the sensors that are on for an input. The `hidden` variables (sorted) are
+// left out.
+std::string situation(const Gr1Spec& spec, const Valuation& v, Player who, const std::vector<uint32_t>& hidden = {}) {
     std::string where;
     std::vector<std::string> on;
+    bool any = false;  // some variable of `who` is shown
     for (size_t k = 0; k < spec.variables.size(); ++k) {
         const Variable& var = spec.variables[k];
-        if (var.player != who) continue;
+        if (var.player != who || !shown(hidden, k)) continue;
+        any = true;
         if (var.role == VarRole::Location)
             where = "in " + spec.value_words(static_cast<uint32_t>(k), v[k]);
         else if (var.type == VarType::Boolean && v[k] != 0)
@@ -102,6 +117,7 @@ std::string situation(const Gr1Spec& spec, const Valuation& v, Player who) {
             on.push_back(var.name + "=" + var.value_name(v[k]));
     }
     if (who == Player::Env) return on.empty() ? "senses nothing" : "senses " + join(on, " and ");
+    if (where.empty() && on.empty()) return any ? "with nothing on" : "in any state";
     return where + (on.empty() ? "" : std::string(where.empty() ? "" : ", ") + "with " + join(on, ", "));
 }
 
@@ -122,12 +138,13 @@ std::string ranges(const Variable& var, const std::vector<int32_t>& values) {
 
 // What the valuations share, variable by variable: "in r1, r2 or r3 (and 40 more), beep0
 // on or off" (only `who`'s variables; a variable that never changes is said once).
-std::string summary(const Gr1Spec& spec, const std::vector<Valuation>& vs, Player who) {
+std::string summary(const Gr1Spec& spec, const std::vector<Valuation>& vs, Player who,
+                    const std::vector<uint32_t>& hidden) {
     constexpr size_t kNamed = 12;
     std::vector<std::string> parts;
     for (size_t k = 0; k < spec.variables.size(); ++k) {
         const Variable& var = spec.variables[k];
-        if (var.player != who) continue;
+        if (var.player != who || !shown(hidden, k)) continue;
         std::set<int32_t> seen;
         for (const Valuation& v : vs) seen.insert(v[k]);
         const std::vector<int32_t> values(seen.begin(), seen.end());
@@ -152,21 +169,25 @@ std::string summary(const Gr1Spec& spec, const std::vector<Valuation>& vs, Playe
 
 // "24 situations (pos in 4..15; flag on or off)": `count` distinct situations (inputs for
 // the environment) of `vs`, by what they share.
-std::string summarised(const Gr1Spec& spec, const std::vector<Valuation>& vs, size_t count, Player who) {
-    return std::to_string(count) + (who == Player::Sys ? " situations (" : " inputs (") + summary(spec, vs, who) + ")";
+std::string summarised(const Gr1Spec& spec, const std::vector<Valuation>& vs, size_t count, Player who,
+                       const std::vector<uint32_t>& hidden = {}) {
+    return std::to_string(count) + (who == Player::Sys ? " situations (" : " inputs (") +
+           summary(spec, vs, who, hidden) + ")";
 }
 
 // The distinct situations of one player, in words (sorted) and one valuation each (in the order met).
 struct Situations {
+    std::vector<uint32_t> hidden;  // variables left out of the words
     std::set<std::string> words;
     std::vector<Valuation> valuations;
     void add(const Gr1Spec& spec, const Valuation& v, Player who) {
-        if (words.insert(situation(spec, v, who)).second) valuations.push_back(v);
+        if (words.insert(situation(spec, v, who, hidden)).second) valuations.push_back(v);
     }
     // The one situation in words, or "in one of 24 situations (...)" / "gives one of 3 inputs (...)".
     [[nodiscard]] std::string text(const Gr1Spec& spec, Player who) const {
         if (words.size() == 1) return *words.begin();
-        return (who == Player::Sys ? "in one of " : "gives one of ") + summarised(spec, valuations, words.size(), who);
+        return (who == Player::Sys ? "in one of " : "gives one of ") +
+               summarised(spec, valuations, words.size(), who, hidden);
     }
 };
 
@@ -174,6 +195,12 @@ struct Situations {
 struct DeadlockGroup {
     Situations robot, environment;
     size_t count = 0;
+    // An empty group of `e`'s deadlocks (their states' words without the variables not carried).
+    static DeadlockGroup of(const Explanation& e) {
+        DeadlockGroup g;
+        g.robot.hidden = not_carried(e);
+        return g;
+    }
     void add(const Gr1Spec& spec, const DeadlockCase& d) {
         robot.add(spec, d.state, Player::Sys);
         environment.add(spec, d.input, Player::Env);
@@ -196,7 +223,7 @@ std::vector<std::string> deadlock_witness(const Gr1Spec& spec, const Explanation
     std::vector<std::string> out;
     if (e.deadlocks.size() + e.unexplained_deadlocks.size() <= kListedPlaces) {
         for (const auto& d : e.deadlocks) {
-            DeadlockGroup one;
+            DeadlockGroup one = DeadlockGroup::of(e);
             one.add(spec, d);
             const std::string sentence = one.sentence(spec, lines_text(lines_of(spec, Part::SysTrans, d.safety)));
             if (std::find(out.begin(), out.end(), sentence) == out.end()) out.push_back(sentence);
@@ -206,10 +233,11 @@ std::vector<std::string> deadlock_witness(const Gr1Spec& spec, const Explanation
         return out;
     }
     std::map<std::vector<uint32_t>, DeadlockGroup> by_lines;
-    for (const auto& d : e.deadlocks) by_lines[lines_of(spec, Part::SysTrans, d.safety)].add(spec, d);
+    for (const auto& d : e.deadlocks)
+        by_lines.try_emplace(lines_of(spec, Part::SysTrans, d.safety), DeadlockGroup::of(e)).first->second.add(spec, d);
     for (const auto& [lines, group] : by_lines) out.push_back(group.sentence(spec, lines_text(lines)));
     if (!e.unexplained_deadlocks.empty()) {
-        DeadlockGroup rest;
+        DeadlockGroup rest = DeadlockGroup::of(e);
         for (const auto& d : e.unexplained_deadlocks) rest.add(spec, d);
         out.push_back("No move is legal either in " + std::to_string(rest.count) +
                       " more deadlocks, not explained one by one: the robot is " + rest.robot.text(spec, Player::Sys) +
@@ -245,6 +273,7 @@ TrapSituations trap_situations(const Gr1Spec& spec, const Explanation& e) {
     if (!e.result.counterstrategy) return t;
     const Counterstrategy& cs = *e.result.counterstrategy;
     Situations robot, environment;
+    robot.hidden = not_carried(e);
     for (const uint32_t q : e.trap_nodes) {
         robot.add(spec, cs.nodes[q].state, Player::Sys);
         environment.add(spec, cs.nodes[q].input, Player::Env);
@@ -262,9 +291,9 @@ std::vector<std::string> witness(const Gr1Spec& spec, const Explanation& e) {
         const TrapSituations t = trap_situations(spec, e);
         std::string goal;
         if (e.goal) goal = " from reaching '" + spec.part(Part::SysGoals)[*e.goal].provenance.sentence + "'";
-        const std::string places = t.places.size() <= kListedPlaces
-                                       ? join(t.places, "; ")
-                                       : "in " + summarised(spec, t.robot, t.places.size(), Player::Sys);
+        const std::string places = t.places.size() <= kListedPlaces ? join(t.places, "; ")
+                                                                    : "in " + summarised(spec, t.robot, t.places.size(),
+                                                                                         Player::Sys, not_carried(e));
         const std::string inputs = t.inputs.size() <= kListedPlaces
                                        ? join(t.inputs, " or ")
                                        : "gives " + summarised(spec, t.environment, t.inputs.size(), Player::Env);
@@ -330,9 +359,11 @@ nlohmann::json failure_kind_json(Failure f) {
 nlohmann::json deadlocks_json(const Gr1Spec& spec, const Explanation& e) {
     nlohmann::json list = nlohmann::json::array();
     auto add = [&](const DeadlockCase& d, nlohmann::json lines) {
-        list.push_back({{"robot", situation(spec, d.state, Player::Sys)},
+        nlohmann::json state = valuation_json(spec, d.state, std::nullopt);
+        for (const uint32_t v : not_carried(e)) state.erase(spec.variables[v].name);
+        list.push_back({{"robot", situation(spec, d.state, Player::Sys, not_carried(e))},
                         {"environment", situation(spec, d.input, Player::Env)},
-                        {"state", valuation_json(spec, d.state, std::nullopt)},
+                        {"state", std::move(state)},
                         {"input", valuation_json(spec, d.input, Player::Env)},
                         {"lines", std::move(lines)}});
     };

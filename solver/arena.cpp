@@ -63,6 +63,15 @@ std::vector<uint32_t> unread_variables(const Gr1Spec& spec) {
     return out;
 }
 
+std::vector<uint32_t> unread_but_initial_inputs(const Gr1Spec& spec) {
+    std::vector<uint32_t> out = unread_variables(spec);
+    std::vector<bool> read(spec.variables.size(), false);
+    for (const auto& c : spec.part(Part::SysInit))
+        for (const VarRef r : c.formula.support()) read[r.var] = true;
+    std::erase_if(out, [&](uint32_t v) { return spec.variables[v].player == Player::Env && read[v]; });
+    return out;
+}
+
 namespace {
 
 // Which references of each variable some formula of `parts` reads: [v] current, [n + v] next.
@@ -132,7 +141,8 @@ public:
           states_(StateCodec(), 0),
           inputs_(StateCodec(), 0) {
         a_.num_vars = n_;
-        if (options.drop_unread_variables) a_.dropped_vars = unread_variables(spec);
+        if (options.drop_unread_variables)
+            a_.dropped_vars = options.keep_initial_inputs ? unread_but_initial_inputs(spec) : unread_variables(spec);
         a_.codec = StateCodec(spec.variables, as_mask(a_.dropped_vars, n_));
         a_.env_vars = variables_of(spec.variables, Player::Env);
         a_.sys_vars = variables_of(spec.variables, Player::Sys);

@@ -78,6 +78,10 @@ struct ArenaOptions {
     // same moves, successors and goals, so the game keeps its winner; the counts and
     // Arena::state() then see the reduced state.
     bool drop_unread_variables = false;
+    // With drop_unread_variables: keep the environment variables that a system initial
+    // condition reads (the starts allowed for an input can then be read off its states; an
+    // input's placeholder may still fail the environment's initial condition).
+    bool keep_initial_inputs = false;
     // Leave out the system's replies into states it has lost for sure, and all but one such
     // initial state per input (lost_states.h): the winner of every game on the arena stays,
     // but the arena is no longer the whole game graph of the formulas.
@@ -92,6 +96,9 @@ struct ArenaOptions {
 
 // The variables whose current value no transition or goal of `spec` reads.
 std::vector<uint32_t> unread_variables(const Gr1Spec& spec);
+// Those that an arena with ArenaOptions::keep_initial_inputs leaves out: all but the
+// environment's that a system initial condition reads.
+std::vector<uint32_t> unread_but_initial_inputs(const Gr1Spec& spec);
 
 // Builds the arena breadth-first; throws ResourceLimit when a limit of `budget` (or of
 // options.limits) is reached, also in the middle of one state's moves. The arena's bytes

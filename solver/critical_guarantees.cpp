@@ -501,7 +501,13 @@ CriticalProofs critical_guarantees(const Gr1Spec& spec, const Arena& arena, Init
     out.sys_trans.assign(candidates.sys_trans.size(), false);
     out.sys_init.assign(candidates.sys_init.size(), false);
     out.sys_goals.assign(candidates.sys_goals.size(), false);
-    if (!arena.complete() || !arena.dropped_vars.empty() || arena.num_vars != spec.variables.size()) return out;
+    if (!arena.complete() || arena.num_vars != spec.variables.size()) return out;
+    // A dropped variable unpacks to a placeholder, which only the initial conditions may
+    // read. The starts come from real inputs (one group each); a system initial condition
+    // must not read an input's placeholder, or a start could not be read off its state.
+    const std::vector<uint32_t> droppable = unread_but_initial_inputs(spec);
+    for (const uint32_t v : arena.dropped_vars)
+        if (!std::binary_search(droppable.begin(), droppable.end(), v)) return out;
     Prover prover(spec, arena, init, candidates.sys_trans, budget);
     out.without_goals = prover.without_goals();
     // Goals while their fixpoints stay within the safeties' budget (a spec whose fixpoint

@@ -43,8 +43,9 @@ struct CriticalProofs {
     bool without_goals = false;
 };
 
-// Pre: `arena` is build_arena's for `spec` (complete, no variable dropped; with lost states
-// pruned, safeties with a current-state part are not tried) and `spec` is unrealizable
+// Pre: `arena` is build_arena's for `spec` (complete; nothing is proved when it drops an
+// environment variable that a system initial condition reads; with lost states pruned,
+// safeties with a current-state part are not tried) and `spec` is unrealizable
 // under `init` on it. Throws ResourceLimit when a limit of `budget` (if any) is reached;
 // std::out_of_range on an unknown index.
 CriticalProofs critical_guarantees(const Gr1Spec& spec, const Arena& arena, InitSemantics init,

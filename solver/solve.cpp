@@ -61,9 +61,11 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const Resour
     ao.limits = budget.limits();
     ao.progress = options.progress;
     const bool verdict_only = !options.strategy && !options.counterstrategy && !options.exact_counts;
-    ao.drop_unread_variables = options.drop_unread_variables && verdict_only;
-    const bool lost_replies_omissible =
-        options.counterstrategy_without_lost_replies && !options.strategy && !options.exact_counts;
+    const bool counterstrategy_only = options.counterstrategy && !options.strategy && !options.exact_counts;
+    ao.drop_unread_variables = options.drop_unread_variables &&
+                               (verdict_only || (options.counterstrategy_without_unread && counterstrategy_only));
+    ao.keep_initial_inputs = !verdict_only;
+    const bool lost_replies_omissible = options.counterstrategy_without_lost_replies && counterstrategy_only;
     ao.prune_lost_states = options.prune_lost_states && (verdict_only || lost_replies_omissible);
     if (options.stop_at_forced_deadlock && verdict_only) ao.stop_at_forced_deadlock = init;
     Arena arena = build_arena(spec, ao, budget);
@@ -124,6 +126,7 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const Resour
             result.counterstrategy = counterstrategy_on(arena);
         }
         result.counterstrategy->omits_lost_replies = arena.pruned;
+        result.counterstrategy->dropped_vars = arena.dropped_vars;
     }
     result.stats.extraction_seconds = seconds_since(t0);
     if (options.keep_arena) result.arena = std::move(arena);

@@ -42,6 +42,12 @@ struct SolveOptions {
     // same; the counterstrategy then omits the replies into them (Counterstrategy::
     // omits_lost_replies). For readers that count those replies as answered (the explanation).
     bool counterstrategy_without_lost_replies = false;
+    // Likewise, with counterstrategy: leave out of the state the variables whose current value
+    // no transition or goal reads, but the environment's that a system initial condition
+    // reads (ArenaOptions::keep_initial_inputs); the counterstrategy's states then hold a
+    // placeholder there (Counterstrategy::dropped_vars). For readers that compare states
+    // without those variables (the explanation's closure).
+    bool counterstrategy_without_unread = false;
     // Likewise, stop building the arena once the environment can force a deadlock from the
     // initial condition on the states built so far (ArenaOptions::stop_at_forced_deadlock):
     // the verdict and its kind (a deadlock) are known; the counts then cover the part built.

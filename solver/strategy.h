@@ -50,12 +50,19 @@ struct Counterstrategy {
     // Every such reply loses at once (the system has no move there); a reader that checks
     // that the nodes answer every reply counts these as answered.
     bool omits_lost_replies = false;
+    // Variables left out of the arena's state (SolveOptions::counterstrategy_without_unread):
+    // no transition or goal reads their current value, so the nodes' states hold only a
+    // placeholder there (the lowest value), and two states that differ only there are one.
+    // A reply's value of such a variable is read (primed) but tells no successor apart. An
+    // initial condition may read one: a start's placeholder stands for the value it started
+    // with, and an initial node's input may fail theta_e there. Sorted.
+    std::vector<uint32_t> dropped_vars;
 };
 
 // The bytes a machine holds (its nodes, their valuations and successor lists), for the
 // memory account of the phases that keep one.
 [[nodiscard]] inline uint64_t bytes_of(const Counterstrategy& cs) {
-    uint64_t b = heap_bytes(cs.nodes) + heap_bytes(cs.initial);
+    uint64_t b = heap_bytes(cs.nodes) + heap_bytes(cs.initial) + heap_bytes(cs.dropped_vars);
     for (const CounterNode& n : cs.nodes) b += heap_bytes(n.state) + heap_bytes(n.input) + heap_bytes(n.successors);
     return b;
 }

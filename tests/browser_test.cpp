@@ -94,7 +94,9 @@ struct Expected {
 // The trap's closed walk and the core, from gr1x's API.
 Expected expected_for(const std::string& spec_path) {
     const Gr1Spec spec = load_spec(spec_path);
-    const Explanation e = explain(spec, ExplainOptions{});
+    ExplainOptions every;  // as `explain --html` asks
+    every.every_variable = true;
+    const Explanation e = explain(spec, every);
     Expected x;
     if (!e.explained || !e.goal || e.trap_nodes.empty()) return x;
     const Counterstrategy& cs = *e.result.counterstrategy;

@@ -2,7 +2,8 @@
 // solver: on random map-like specs (a region variable with one guarded adjacency sentence
 // per region, doors that block regions, goals over regions) and on the random specs of the
 // differential tests, every proof is of a conjunct whose removal makes the spec realizable,
-// under both initial-condition semantics and with and without the lost-state pruning. The
+// under both initial-condition semantics, with and without the lost-state pruning and the
+// variables no formula reads currently (ArenaOptions::drop_unread_variables). The
 // replies StateReplies enumerates are the arena's edges.
 #include "solver/critical_guarantees.h"
 
@@ -98,14 +99,23 @@ Gr1Spec without_conjunct(const Gr1Spec& spec, Part part, uint32_t k) {
 
 struct Tally {
     size_t specs = 0, proofs = 0, unproved_critical = 0, goal_free = 0;
+    size_t projected = 0;  // specs whose arena left a variable out
 };
 
-// Proves on `spec`'s arena and checks every proof against the reference solver.
-void check_proofs(const Gr1Spec& spec, InitSemantics init, bool prune, uint64_t seed, Tally& t) {
+// How the arena of the proofs treats the variables no formula reads currently.
+enum class Drop { None, AllButInitialInputs, All };
+
+// Proves on `spec`'s arena (without the variables no formula reads currently, as the
+// explanation's closure builds it, or as check does) and checks every proof against the
+// reference solver.
+void check_proofs(const Gr1Spec& spec, InitSemantics init, bool prune, Drop drop, uint64_t seed, Tally& t) {
     if (test::reference_solve(spec).realizable(init)) return;
     ArenaOptions ao;
     ao.prune_lost_states = prune;
+    ao.drop_unread_variables = drop != Drop::None;
+    ao.keep_initial_inputs = drop == Drop::AllButInitialInputs;
     const Arena arena = build_arena(spec, ao);
+    t.projected += arena.dropped_vars.empty() ? 0 : 1;
     CriticalCandidates c;
     for (uint32_t k = 0; k < spec.part(Part::SysTrans).size(); ++k) c.sys_trans.push_back(k);
     for (uint32_t k = 0; k < spec.part(Part::SysInit).size(); ++k) c.sys_init.push_back(k);
@@ -118,7 +128,8 @@ void check_proofs(const Gr1Spec& spec, InitSemantics init, bool prune, uint64_t 
             if (proved[i]) {
                 ++t.proofs;
                 EXPECT_TRUE(realizable) << "seed " << seed << " part " << static_cast<int>(part) << " conjunct "
-                                        << list[i] << " " << init_semantics_name(init) << (prune ? " pruned" : "");
+                                        << list[i] << " " << init_semantics_name(init) << (prune ? " pruned" : "")
+                                        << " drop " << static_cast<int>(drop);
             } else if (realizable) {
                 ++t.unproved_critical;
             }
@@ -139,13 +150,17 @@ TEST(CriticalGuarantees, ProofsOnMapSpecsHoldForTheReferenceSolver) {
     Tally t;
     for (uint64_t seed = 1; seed <= 700; ++seed)
         for (const InitSemantics init : {InitSemantics::All, InitSemantics::EnvAllSysExists})
-            for (const bool prune : {false, true}) check_proofs(map_spec(seed, init), init, prune, seed, t);
+            for (const bool prune : {false, true})
+                for (const Drop drop : {Drop::None, Drop::AllButInitialInputs, Drop::All})
+                    check_proofs(map_spec(seed, init), init, prune, drop, seed, t);
     std::cout << t.specs << " unrealizable specs, " << t.proofs << " proofs, " << t.unproved_critical
-              << " critical not proved, " << t.goal_free << " realizable without goals\n";
+              << " critical not proved, " << t.goal_free << " realizable without goals, " << t.projected
+              << " projected\n";
     // The proofs must be frequent for the test to mean anything (and are incomplete by design).
-    EXPECT_GT(t.specs, 1500U);
-    EXPECT_GT(t.proofs, 1500U);
-    EXPECT_GT(t.goal_free, 100U);
+    EXPECT_GT(t.specs, 4500U);
+    EXPECT_GT(t.proofs, 4500U);
+    EXPECT_GT(t.goal_free, 300U);
+    EXPECT_GT(t.projected, 1000U);
 }
 
 TEST(CriticalGuarantees, ProofsOnRandomSpecsHoldForTheReferenceSolver) {
@@ -153,12 +168,15 @@ TEST(CriticalGuarantees, ProofsOnRandomSpecsHoldForTheReferenceSolver) {
     for (uint64_t seed = 1; seed <= 700; ++seed) {
         const Gr1Spec spec = test::random_spec(seed, {});
         for (const InitSemantics init : {InitSemantics::All, InitSemantics::EnvAllSysExists})
-            for (const bool prune : {false, true}) check_proofs(spec, init, prune, seed, t);
+            for (const bool prune : {false, true})
+                for (const Drop drop : {Drop::None, Drop::AllButInitialInputs, Drop::All})
+                    check_proofs(spec, init, prune, drop, seed, t);
     }
     std::cout << t.specs << " unrealizable specs, " << t.proofs << " proofs, " << t.unproved_critical
-              << " critical not proved\n";
-    EXPECT_GT(t.specs, 600U);
-    EXPECT_GT(t.proofs, 100U);
+              << " critical not proved, " << t.projected << " projected\n";
+    EXPECT_GT(t.specs, 1800U);
+    EXPECT_GT(t.proofs, 300U);
+    EXPECT_GT(t.projected, 200U);
 }
 
 TEST(CriticalGuarantees, UnknownConjunctsAreRefused) {

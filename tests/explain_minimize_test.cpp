@@ -6,11 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <iostream>
 #include <set>
 
 #include "explain/all_cores.h"
 #include "explain/explanation.h"
 #include "explain/minimize.h"
+#include "solver/arena.h"
 #include "spec/load.h"
 #include "tests/support/paths.h"
 #include "tests/support/random_spec.h"
@@ -270,6 +273,42 @@ TEST(MinimalCores, PipelineCoresOnRandomSpecsPassBothChecks) {
     EXPECT_GT(by_sat, 20U);  // the SAT route, not only the fallback, is exercised
 }
 
+// The closure solves on the arena without the variables no formula reads currently (but
+// the inputs a system initial condition reads); with every_variable on the whole one. Both
+// give verified cores whose minimal cores are among the brute force's, and the projection
+// is exercised.
+TEST(MinimalCores, TheArenaWithoutUnreadVariablesGivesMinimalCoresToo) {
+    size_t projected = 0;
+    size_t by_sat[2] = {0, 0};  // explained by the SAT route, without and with every variable
+    for (const auto& c : unrealizable_cases(80)) {
+        const auto cores = brute_force_cores(c.spec, c.groups);
+        const std::vector<uint32_t> droppable = unread_but_initial_inputs(c.spec);
+        for (const bool every : {false, true}) {
+            ExplainOptions o;
+            o.minimize = true;
+            o.every_variable = every;
+            const Explanation e = explain(c.spec, o);
+            ASSERT_TRUE(e.explained);
+            EXPECT_TRUE(e.verified) << "every_variable " << every;
+            ASSERT_TRUE(e.minimal.has_value());
+            EXPECT_TRUE(cores.count(subset_of(c.groups, e.minimal->core))) << e.method << " every_variable " << every;
+            by_sat[every ? 1 : 0] += e.method != "realizability" ? 1 : 0;
+            if (!e.result.counterstrategy) continue;
+            const auto& dropped = e.result.counterstrategy->dropped_vars;
+            if (every) {
+                EXPECT_TRUE(dropped.empty());
+            }
+            EXPECT_TRUE(std::includes(droppable.begin(), droppable.end(), dropped.begin(), dropped.end()));
+            projected += !every && !dropped.empty() ? 1 : 0;
+        }
+    }
+    EXPECT_GT(projected, 10U);
+    // The quotient's closure verifies as often (a reply that differs only in a dropped
+    // variable leads to the same state, not to an escape).
+    EXPECT_GE(by_sat[0], by_sat[1]);
+    std::cout << by_sat[0] << " and " << by_sat[1] << " of 80 by the SAT route, " << projected << " projected\n";
+}
+
 // The groups of a CoreSet: its safeties, goals and (under env-all-sys-exists) initial lines.
 std::vector<bool> groups_of(const std::vector<GuaranteeRef>& groups, const CoreSet& core) {
     std::vector<bool> keep(groups.size(), false);
@@ -343,6 +382,50 @@ TEST(MinimalCores, ReportedCoresStayMinimalOnManyRandomSpecs) {
         }
     }
     EXPECT_GT(explained, 1200U);
+}
+
+// The shared oracle corpus (300 specs, slugs' verdicts), under both semantics: the reported
+// core with the context it names, and the minimal core, are unrealizable for the reference
+// solver and each one-removed subset realizable. Its specs read some inputs only in their
+// initial conditions and primed, which the explanation's arena must keep (a placeholder
+// there is not a real input).
+TEST(MinimalCores, OracleCorpusCoresAreMinimalForTheReferenceSolver) {
+    GR1X_REQUIRE_SHARED();
+    size_t explained = 0;
+    const auto minimal = [](const Gr1Spec& spec, const std::vector<GuaranteeRef>& groups, std::vector<bool> keep,
+                            const std::string& what) {
+        EXPECT_FALSE(reference_realizable(spec, groups, keep)) << what;
+        for (size_t g = 0; g < keep.size(); ++g) {
+            if (!keep[g]) continue;
+            keep[g] = false;
+            EXPECT_TRUE(reference_realizable(spec, groups, keep)) << what << ": group " << g << " not needed";
+            keep[g] = true;
+        }
+    };
+    for (int k = 0; k < 300; ++k) {
+        char name[32];
+        std::snprintf(name, sizeof name, "random_%04d.structuredslugs", k);
+        const Gr1Spec base = load_spec(test::shared_path(std::string("oracle/random/") + name));
+        for (const InitSemantics init : {InitSemantics::All, InitSemantics::EnvAllSysExists}) {
+            Gr1Spec spec = base;
+            spec.init = init;
+            const auto groups = guarantee_groups(spec, init);
+            if (groups.empty() || test::reference_solve(spec).realizable(init)) continue;
+            ExplainOptions o;
+            o.minimize = true;
+            const Explanation e = explain(spec, o);
+            ASSERT_TRUE(e.explained) << name;
+            ++explained;
+            const std::string what = std::string(name) + " " + std::string(init_semantics_name(init)) + " " + e.method;
+            minimal(spec, groups, groups_of(groups, e.core), what + " (core)");
+            ASSERT_TRUE(e.minimal.has_value()) << what;
+            std::vector<bool> keep(groups.size(), false);
+            for (size_t g = 0; g < groups.size(); ++g)
+                keep[g] = std::find(e.minimal->core.begin(), e.minimal->core.end(), groups[g]) != e.minimal->core.end();
+            minimal(spec, groups, keep, what + " (minimal core)");
+        }
+    }
+    EXPECT_GT(explained, 300U);
 }
 
 // Explanations from a counterstrategy without the replies into lost states (the default

@@ -173,6 +173,38 @@ TEST(ExplainCores, ALargeTrapIsSummarisedAndListedInJson) {
     EXPECT_EQ(robot, expected);
 }
 
+// The corridor with a lamp that follows the door (`lamp' <-> door'`): no formula reads the
+// lamp's current value, so the explanation solves without it (Counterstrategy::dropped_vars)
+// and its trap has the same ten situations and the same core; with every_variable (the
+// HTML report's) the states carry the lamp, and the trap has more situations.
+TEST(ExplainCores, AVariableNoFormulaReadsIsLeftOutOfTheTrap) {
+    const std::string text =
+        "[INPUT]\ndoor\n\n[OUTPUT]\npos:0...19\nlamp\n\n[SYS_INIT]\npos = 0\n\n[SYS_TRANS]\n"
+        "door' -> !(pos' = 10)\npos' <= pos + 1\npos' + 1 >= pos\nlamp' <-> door'\n\n[SYS_LIVENESS]\npos = 19\n";
+    const Gr1Spec spec = parse_spec(text, "lamp.structuredslugs");
+    const Explanation lean = explain(spec, ExplainOptions{});
+    ExplainOptions every;
+    every.every_variable = true;
+    const Explanation full = explain(spec, every);
+    ASSERT_TRUE(lean.explained && full.explained);
+    EXPECT_TRUE(lean.verified && full.verified);
+    ASSERT_TRUE(lean.result.counterstrategy && full.result.counterstrategy);
+    const uint32_t lamp = 2, door = 0;
+    ASSERT_EQ(spec.variables[lamp].name, "lamp");
+    EXPECT_EQ(lean.result.counterstrategy->dropped_vars, (std::vector<uint32_t>{door, lamp}));
+    EXPECT_TRUE(full.result.counterstrategy->dropped_vars.empty());
+    EXPECT_EQ(core_lines(spec, lean.core), core_lines(spec, full.core));
+    EXPECT_TRUE(core_is_unrealizable(spec, lean.core, SolveOptions{}));
+    EXPECT_EQ(trap_situations(spec, lean).places.size(), 10U);
+    EXPECT_GT(trap_situations(spec, full).places.size(), 10U);  // some with the lamp on
+    const auto j = json_report(spec, lean);
+    for (const auto& r : j["core"]["trap"]["robot"])
+        EXPECT_EQ(r.get<std::string>().find("lamp"), std::string::npos) << r;
+    const auto w = witness(spec, lean);
+    ASSERT_FALSE(w.empty());
+    EXPECT_NE(w.back().find("10 situations (pos in 0..9)"), std::string::npos) << w.back();
+}
+
 // Two families of deadlocks, each forbidden by its own pair of lines (by hand: from pos
 // 4..9 no flag' is legal when a' >= 2; from pos 10..15 no pos' when b'). Under slugs'
 // semantics every start of the losing input is closed: 24 starts (pos 4..15, flag on or
@@ -260,9 +292,13 @@ std::vector<uint32_t> parse_lines(const std::string& text) {
 // More than eight deadlocks: one sentence per pair of lines, whose summary names exactly
 // the values the robot's variables take in the deadlocks JSON lists for those lines; JSON
 // lists every deadlock, each one by brute force, and their states are exactly the starts.
+// With every variable in the state (the HTML report's); flag, which no formula reads
+// currently, is left out otherwise (the last lines).
 TEST(ExplainWitness, ManyDeadlocksAreSummarisedByWhatTheyShareAndListedInJson) {
     const Gr1Spec spec = parse_spec(kManyDeadlocks, "deadlocks.structuredslugs");
-    const Explanation e = explain(spec, ExplainOptions{});
+    ExplainOptions every;
+    every.every_variable = true;
+    const Explanation e = explain(spec, every);
     ASSERT_TRUE(e.explained);
     EXPECT_TRUE(e.verified);
     const auto j = json_report(spec, e);
@@ -311,6 +347,15 @@ TEST(ExplainWitness, ManyDeadlocksAreSummarisedByWhatTheyShareAndListedInJson) {
     const std::string all = ::testing::PrintToString(w);
     EXPECT_NE(all.find("12 situations (pos in 4..9; flag on or off)"), std::string::npos) << all;
     EXPECT_NE(all.find("12 situations (pos in 10..15; flag on or off)"), std::string::npos) << all;
+    const Explanation lean = explain(spec, ExplainOptions{});
+    const std::string lean_all = ::testing::PrintToString(witness(spec, lean));
+    EXPECT_NE(lean_all.find("In 6 deadlocks: when the robot is in one of 6 situations (pos in 4..9) and"),
+              std::string::npos)
+        << lean_all;
+    EXPECT_NE(lean_all.find("6 situations (pos in 10..15) and"), std::string::npos) << lean_all;
+    const auto lean_list = json_report(spec, lean)["core"]["deadlocks"];
+    EXPECT_EQ(lean_list.size(), 12U);
+    for (const auto& d : lean_list) EXPECT_FALSE(d["state"].contains("flag")) << d.dump();
 }
 
 // Beyond max_deadlocks the rest are not explained one by one, but JSON still lists them
@@ -339,13 +384,17 @@ TEST(ExplainWitness, DeadlocksBeyondTheLimitAreListedWithoutLines) {
         << ::testing::PrintToString(w);
 }
 
-// At most eight deadlocks: one sentence each, as before (pos 2..3, flag on or off: 4).
+// At most eight deadlocks: one sentence each, as before (pos 2..3, flag on or off: 4), with
+// every variable in the state. Otherwise pos and flag, which no transition reads currently,
+// are left out: the one deadlock is in any state.
 TEST(ExplainWitness, FewDeadlocksAreListedOneByOne) {
     const Gr1Spec spec = parse_spec(
         "[INPUT]\na\n\n[OUTPUT]\npos:0...3\nflag\n\n[SYS_INIT]\npos >= 2\n\n[SYS_TRANS]\n"
         "a' -> flag'\na' -> !flag'\n",
         "few.structuredslugs");
-    const Explanation e = explain(spec, ExplainOptions{});
+    ExplainOptions every;
+    every.every_variable = true;
+    const Explanation e = explain(spec, every);
     ASSERT_TRUE(e.explained);
     const auto w = witness(spec, e);
     std::set<std::string> expected;
@@ -354,6 +403,9 @@ TEST(ExplainWitness, FewDeadlocksAreListedOneByOne) {
                         " and the environment senses a, no move satisfies lines 12, 13 together.");
     EXPECT_EQ(std::set<std::string>(w.begin(), w.end()), expected);
     EXPECT_EQ(json_report(spec, e)["core"]["deadlocks"].size(), 4U);
+    const Explanation lean = explain(spec, ExplainOptions{});
+    EXPECT_EQ(witness(spec, lean), std::vector<std::string>{"When the robot is in any state and the environment "
+                                                            "senses a, no move satisfies lines 12, 13 together."});
 }
 
 // One line that forbids every move is named alone, without "together".
@@ -361,7 +413,9 @@ TEST(ExplainWitness, OneLineThatForbidsEveryMoveIsNamedAlone) {
     const Gr1Spec spec =
         parse_spec("[INPUT]\na\n\n[OUTPUT]\npos:0...3\n\n[SYS_INIT]\npos = 3\n\n[SYS_TRANS]\na' -> pos' < 0\n",
                    "one.structuredslugs");
-    const Explanation e = explain(spec, ExplainOptions{});
+    ExplainOptions every;  // pos is read only by the initial condition: kept in the state here
+    every.every_variable = true;
+    const Explanation e = explain(spec, every);
     ASSERT_TRUE(e.explained);
     EXPECT_EQ(witness(spec, e), std::vector<std::string>{"When the robot is with pos=3 and the environment senses a, "
                                                          "no move satisfies line 11."});

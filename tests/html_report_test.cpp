@@ -40,6 +40,7 @@ Explained explained(const std::string& path, bool coarse = false) {
     Explained x{load_spec(path), {}};
     ExplainOptions o;
     o.coarse = coarse;
+    o.every_variable = true;  // as `explain --html` asks: the report draws every value
     x.e = explain(x.spec, o);
     return x;
 }
@@ -249,7 +250,9 @@ TEST(HtmlReport, ManyDeadlocksAreSummarisedInTheWitness) {
         "pos >= 4 & pos <= 9 & a' >= 2 -> flag'\npos >= 4 & pos <= 9 & a' >= 2 -> !flag'\n"
         "pos >= 10 & b' -> pos' = 0\npos >= 10 & b' -> pos' = 1\n",
         "deadlocks.structuredslugs");
-    const Explanation e = explain(spec, ExplainOptions{});
+    ExplainOptions every;  // as `explain --html` asks
+    every.every_variable = true;
+    const Explanation e = explain(spec, every);
     ASSERT_TRUE(e.explained);
     const std::string html = html_report(spec, e);
     const std::string verdict = part_of(html, "verdict");

@@ -65,7 +65,9 @@ TEST(CheckStats, TableOnStderrNamesEveryPhase) {
 }
 
 // The other solving commands time their own phases: the strategy, the counterstrategy, and
-// for explain the explanation after the solve. Same 9 states as check's (same arena).
+// for explain the explanation after the solve. The counterstrategy keeps every variable
+// (9 states, as check --exact-counts); explain leaves out the two read only primed, as
+// check does (5 states).
 TEST(CheckStats, SynthCounterstrategyAndExplainTimeTheirPhases) {
     const Streams synth = gr1x("synth -q --stats -o " + temp("c.json") + " " + example("hallway_patrol.spec"));
     EXPECT_EQ(synth.exit_code, 10) << synth.err;
@@ -80,7 +82,9 @@ TEST(CheckStats, SynthCounterstrategyAndExplainTimeTheirPhases) {
     for (const char* phase :
          {"parse", "arena build", "fixpoint", "counterstrategy + diagnosis", "explanation", "total"})
         EXPECT_NE(explain.err.find(phase), std::string::npos) << phase << " missing from:\n" << explain.err;
-    EXPECT_EQ(number_before(explain.err, "states"), 9U) << explain.err;
+    EXPECT_EQ(number_before(explain.err, "states"), 5U) << explain.err;
+    EXPECT_NE(explain.err.find("(2 variables read only primed left out of the state)"), std::string::npos)
+        << explain.err;
     EXPECT_NE(explain.out.find("core"), std::string::npos);  // the report itself still on stdout
     fs::remove(temp("c.json"));
     fs::remove(temp("cs.json"));
