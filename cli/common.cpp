@@ -234,7 +234,8 @@ void print_stats(std::ostream& out, const RunStats& s) {
                with_commas(v.states) + " states, " + with_commas(v.env_moves) + " env moves, " + with_commas(v.edges) +
                    " edges, " + with_commas(v.arena_bytes) + " bytes" +
                    (v.dropped_variables > 0 ? " (" + std::to_string(v.dropped_variables) +
-                                                  " variables read only primed left out of the state)"
+                                                  (v.dropped_variables == 1 ? " variable" : " variables") +
+                                                  " that no transition or goal reads currently left out of the state)"
                                             : "") +
                    (v.lost_states_pruned ? " (replies into states lost by a current-state guarantee left out)" : "") +
                    (v.expanded_states < v.states ? " (stopped at a forced deadlock after expanding " +

@@ -89,9 +89,8 @@ std::string groups_text(const Gr1Spec& spec, const std::vector<GuaranteeRef>& gr
 
 // The variables whose value the counterstrategy's states do not carry (Counterstrategy::
 // dropped_vars): a state's words leave them out.
-const std::vector<uint32_t>& not_carried(const Explanation& e) {
-    static const std::vector<uint32_t> none;
-    return e.result.counterstrategy ? e.result.counterstrategy->dropped_vars : none;
+std::vector<uint32_t> not_carried(const Explanation& e) {
+    return e.result.counterstrategy ? e.result.counterstrategy->dropped_vars : std::vector<uint32_t>{};
 }
 
 bool shown(const std::vector<uint32_t>& hidden, size_t k) {
@@ -358,10 +357,11 @@ nlohmann::json failure_kind_json(Failure f) {
 
 nlohmann::json deadlocks_json(const Gr1Spec& spec, const Explanation& e) {
     nlohmann::json list = nlohmann::json::array();
+    const std::vector<uint32_t> hidden = not_carried(e);
     auto add = [&](const DeadlockCase& d, nlohmann::json lines) {
         nlohmann::json state = valuation_json(spec, d.state, std::nullopt);
-        for (const uint32_t v : not_carried(e)) state.erase(spec.variables[v].name);
-        list.push_back({{"robot", situation(spec, d.state, Player::Sys, not_carried(e))},
+        for (const uint32_t v : hidden) state.erase(spec.variables[v].name);
+        list.push_back({{"robot", situation(spec, d.state, Player::Sys, hidden)},
                         {"environment", situation(spec, d.input, Player::Env)},
                         {"state", std::move(state)},
                         {"input", valuation_json(spec, d.input, Player::Env)},

@@ -51,7 +51,8 @@ uint64_t number_before(const std::string& text, const std::string& word) {
 TEST(CheckStats, TableOnStderrNamesEveryPhase) {
     const Streams reduced = gr1x("check --quiet --stats " + example("hallway_livelock.spec"));
     EXPECT_EQ(number_before(reduced.err, "states"), 5U) << reduced.err;
-    EXPECT_NE(reduced.err.find("(2 variables read only primed left out of the state)"), std::string::npos)
+    EXPECT_NE(reduced.err.find("(2 variables that no transition or goal reads currently left out of the state)"),
+              std::string::npos)
         << reduced.err;
     const Streams s = gr1x("check --quiet --stats --exact-counts " + example("hallway_livelock.spec"));
     EXPECT_EQ(s.exit_code, 20) << s.err;
@@ -83,7 +84,8 @@ TEST(CheckStats, SynthCounterstrategyAndExplainTimeTheirPhases) {
          {"parse", "arena build", "fixpoint", "counterstrategy + diagnosis", "explanation", "total"})
         EXPECT_NE(explain.err.find(phase), std::string::npos) << phase << " missing from:\n" << explain.err;
     EXPECT_EQ(number_before(explain.err, "states"), 5U) << explain.err;
-    EXPECT_NE(explain.err.find("(2 variables read only primed left out of the state)"), std::string::npos)
+    EXPECT_NE(explain.err.find("(2 variables that no transition or goal reads currently left out of the state)"),
+              std::string::npos)
         << explain.err;
     EXPECT_NE(explain.out.find("core"), std::string::npos);  // the report itself still on stdout
     fs::remove(temp("c.json"));
