@@ -2,6 +2,7 @@
 #include "explain/core_check.h"
 
 #include <algorithm>
+#include <set>
 
 namespace gr1x {
 
@@ -58,5 +59,14 @@ FocusLimits check_cap(const Explanation& e, size_t groups) {
 }
 
 size_t core_size(const CoreSet& core) { return core.safety.size() + core.init.size() + core.goals.size(); }
+
+std::vector<std::string> generated_sources(const Gr1Spec& spec, const std::vector<uint32_t>& safety) {
+    std::set<std::string> out;
+    for (const uint32_t k : safety) {
+        const Provenance& p = spec.part(Part::SysTrans).at(k).provenance;
+        if (p.origin == Origin::Generated && !p.via.empty()) out.insert(p.via);
+    }
+    return {out.begin(), out.end()};
+}
 
 }  // namespace gr1x

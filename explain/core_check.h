@@ -1,6 +1,7 @@
 // Between cores (explanation.h) and the guarantee groups of minimization (minimize.h).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "explain/explanation.h"
@@ -28,5 +29,8 @@ FocusLimits focus_limits(const Explanation& e, size_t groups);
 FocusLimits check_cap(const Explanation& e, size_t groups);
 // The number of conjuncts a core names.
 size_t core_size(const CoreSet& core);
+// What produced the generated ones among `safety` (SysTrans indices): their provenance's
+// `via` ("monitor m", "counter c", ...), sorted, each once. The user lines are not counted.
+std::vector<std::string> generated_sources(const Gr1Spec& spec, const std::vector<uint32_t>& safety);
 
 }  // namespace gr1x

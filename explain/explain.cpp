@@ -9,6 +9,7 @@
 #include "explain/explanation.h"
 #include "explain/livelock_core.h"
 #include "solver/critical_guarantees.h"
+#include "spec/text_file.h"
 
 namespace gr1x {
 
@@ -48,6 +49,18 @@ void note_undecided(const MinimalCore& m, Explanation& e) {
                       "its arena's memory times the number of guarantees and at least 64 times) or the run's "
                       "--max-states or --max-memory: their lines are kept, so the core is unrealizable but may not "
                       "be minimal");
+}
+
+// A note when the verified core names no guarantee of the user's: the assumptions with the
+// fixed parts alone are unrealizable (in Spectra, often a monitor or counter that cannot
+// follow the environment), named from the SAT core when it saw them.
+void note_empty_core(const Gr1Spec& spec, Explanation& e) {
+    if (!e.verified || core_size(e.core) > 0) return;
+    const std::vector<std::string> sources = generated_sources(spec, e.sat_core.safety);
+    e.notes.push_back("no guarantee you wrote is needed: the assumptions with " +
+                      (sources.empty() ? std::string("the parts kept fixed (the map, the initial conditions)")
+                                       : "the constraints of " + join(sources, ", ")) +
+                      " are unrealizable alone");
 }
 
 void fall_back_to_realizability(RealizabilityOracle& oracle, Explanation& e) {
@@ -250,6 +263,7 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
     e.stats.arena_builds = oracle.arena_builds();
     e.stats.attraction_proofs = oracle.attraction_proofs();
     e.stats.critical_answers = oracle.critical_answers();
+    note_empty_core(spec, e);
     e.explained = true;
     return e;
 }

@@ -174,6 +174,24 @@ std::string summarised(const Gr1Spec& spec, const std::vector<Valuation>& vs, si
            summary(spec, vs, who, hidden) + ")";
 }
 
+// What forbids every move at a deadlock: the user lines and what generated the other
+// conjuncts (a Spectra monitor, counter, PREV, ...), from its group-MUS.
+struct Forbidding {
+    std::vector<uint32_t> lines;
+    std::vector<std::string> sources;
+    static Forbidding of(const Gr1Spec& spec, const std::vector<uint32_t>& safety) {
+        return {lines_of(spec, Part::SysTrans, safety), generated_sources(spec, safety)};
+    }
+    // "lines 12, 13", "line 160 and the constraints of monitor m", "the constraints of monitor m".
+    [[nodiscard]] std::string text() const {
+        if (sources.empty()) return lines_text(lines);
+        const std::string generated = "the constraints of " + join(sources, ", ");
+        return lines.empty() ? generated : lines_text(lines) + " and " + generated;
+    }
+    [[nodiscard]] bool several() const { return lines.size() + sources.size() > 1; }
+    auto operator<=>(const Forbidding&) const = default;
+};
+
 // The distinct situations of one player, in words (sorted) and one valuation each (in the order met).
 struct Situations {
     std::vector<uint32_t> hidden;  // variables left out of the words
@@ -205,13 +223,12 @@ struct DeadlockGroup {
         environment.add(spec, d.input, Player::Env);
         ++count;
     }
-    // "When the robot is ... and the environment ..., no move satisfies <lines> together."
+    // "When the robot is ... and the environment ..., no move satisfies <forbidding> together."
     // ("... satisfies line 7." for one line), after "In 12 deadlocks: " when there are several.
-    [[nodiscard]] std::string sentence(const Gr1Spec& spec, const std::string& lines) const {
-        const bool several = lines.rfind("lines ", 0) == 0;
+    [[nodiscard]] std::string sentence(const Gr1Spec& spec, const Forbidding& f) const {
         return (count > 1 ? "In " + std::to_string(count) + " deadlocks: w" : "W") + "hen the robot is " +
                robot.text(spec, Player::Sys) + " and the environment " + environment.text(spec, Player::Env) +
-               ", no move satisfies " + lines + (several ? " together." : ".");
+               ", no move satisfies " + f.text() + (f.several() ? " together." : ".");
     }
 };
 
@@ -224,17 +241,17 @@ std::vector<std::string> deadlock_witness(const Gr1Spec& spec, const Explanation
         for (const auto& d : e.deadlocks) {
             DeadlockGroup one = DeadlockGroup::of(e);
             one.add(spec, d);
-            const std::string sentence = one.sentence(spec, lines_text(lines_of(spec, Part::SysTrans, d.safety)));
+            const std::string sentence = one.sentence(spec, Forbidding::of(spec, d.safety));
             if (std::find(out.begin(), out.end(), sentence) == out.end()) out.push_back(sentence);
         }
         if (!e.unexplained_deadlocks.empty())
             out.push_back("(" + std::to_string(e.unexplained_deadlocks.size()) + " more deadlocks are not listed)");
         return out;
     }
-    std::map<std::vector<uint32_t>, DeadlockGroup> by_lines;
+    std::map<Forbidding, DeadlockGroup> by_lines;
     for (const auto& d : e.deadlocks)
-        by_lines.try_emplace(lines_of(spec, Part::SysTrans, d.safety), DeadlockGroup::of(e)).first->second.add(spec, d);
-    for (const auto& [lines, group] : by_lines) out.push_back(group.sentence(spec, lines_text(lines)));
+        by_lines.try_emplace(Forbidding::of(spec, d.safety), DeadlockGroup::of(e)).first->second.add(spec, d);
+    for (const auto& [forbidding, group] : by_lines) out.push_back(group.sentence(spec, forbidding));
     if (!e.unexplained_deadlocks.empty()) {
         DeadlockGroup rest = DeadlockGroup::of(e);
         for (const auto& d : e.unexplained_deadlocks) rest.add(spec, d);

@@ -75,6 +75,30 @@ TEST(SpectraReports, MinimalCoreIsNamedByGarAndCheckedByTheReference) {
     }
 }
 
+// A monitor that cannot follow the environment: the verified core names no gar (the
+// reference solver agrees: without every user guarantee the spec stays unrealizable, and
+// without the monitor's clauses it is realizable), and the note and the witness name the
+// monitor.
+TEST(SpectraReports, AnEmptyCoreNamesTheMonitorThatCannotFollow) {
+    const std::string f = test::source_path("tests/data/spectra/monitor_conflict.spectra");
+    const auto r = test::run_command(gr1x("explain --json --fixes 0 " + quoted(f)), false);
+    ASSERT_EQ(r.exit_code, 20) << r.output;
+    const auto j = nlohmann::json::parse(r.output);
+    EXPECT_TRUE(j["core"]["verified"].get<bool>());
+    EXPECT_TRUE(j["core"]["sentences"].empty()) << j["core"]["sentences"].dump();
+    const std::string notes = j["core"]["notes"].dump();
+    EXPECT_NE(notes.find("no guarantee you wrote is needed: the assumptions with the constraints of monitor m"),
+              std::string::npos)
+        << notes;
+    const std::string witness = j["core"]["witness"].dump();
+    EXPECT_NE(witness.find("no move satisfies the constraints of monitor m."), std::string::npos) << witness;
+    EXPECT_FALSE(realizable_with(f, {}));
+    Gr1Spec without_monitor = load_spec(f);
+    std::erase_if(without_monitor.part(Part::SysTrans),
+                  [](const Conjunct& c) { return c.provenance.via == "monitor m"; });
+    EXPECT_TRUE(test::reference_solve(without_monitor).realizable(InitSemantics::EnvAllSysExists));
+}
+
 TEST(SpectraReports, HtmlMarksTheCoreLinesOfTheSpectraFile) {
     const std::string f = test::source_path(kDeadlock);
     const std::string html = temp_path("deadlock.html");
