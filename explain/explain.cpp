@@ -53,10 +53,22 @@ void note_undecided(const MinimalCore& m, Explanation& e) {
 
 // A note when the verified core names no guarantee of the user's: the assumptions with the
 // fixed parts alone are unrealizable (in Spectra, often a monitor or counter that cannot
-// follow the environment), named from the SAT core when it saw them.
+// follow the environment). The generated constraints named are those of the deadlocks that
+// they alone forbid, or else those the SAT core used; at most kNamedSources.
 void note_empty_core(const Gr1Spec& spec, Explanation& e) {
+    constexpr size_t kNamedSources = 4;
     if (!e.verified || core_size(e.core) > 0) return;
-    const std::vector<std::string> sources = generated_sources(spec, e.sat_core.safety);
+    std::vector<uint32_t> used;
+    for (const DeadlockCase& d : e.deadlocks) {
+        const bool user = std::any_of(d.safety.begin(), d.safety.end(), [&](uint32_t k) {
+            return spec.part(Part::SysTrans)[k].provenance.origin == Origin::User;
+        });
+        if (!user) used.insert(used.end(), d.safety.begin(), d.safety.end());
+    }
+    std::vector<std::string> sources = generated_sources(spec, used.empty() ? e.sat_core.safety : used);
+    const size_t more = sources.size() > kNamedSources ? sources.size() - kNamedSources : 0;
+    sources.resize(sources.size() - more);
+    if (more > 0) sources.push_back(std::to_string(more) + " more");
     e.notes.push_back("no guarantee you wrote is needed: the assumptions with " +
                       (sources.empty() ? std::string("the parts kept fixed (the map, the initial conditions)")
                                        : "the constraints of " + join(sources, ", ")) +
