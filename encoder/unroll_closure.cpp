@@ -21,7 +21,7 @@ public:
           options_(options),
           env_(variables_of(spec.variables, Player::Env)),
           sys_(variables_of(spec.variables, Player::Sys)),
-          compared_(compared_variables(sys_, cs.dropped_vars)),
+          compared_(carried(sys_)),
           out_{Unrolling{Encoding(spec.variables), {}, 1}, {}, {}, 0} {
         check();
     }
@@ -59,23 +59,19 @@ private:
         for (const uint32_t q : query_.initial) {
             if (q >= cs_.nodes.size()) throw std::invalid_argument("unroll_closure: unknown initial node");
             for (const uint32_t x : env_)
-                if (!query_.initial_input || (cs_.nodes[q].state.at(x) != query_.initial_input->at(x) && !dropped(x)))
+                if (!query_.initial_input ||
+                    (cs_.nodes[q].state.at(x) != query_.initial_input->at(x) && carries(cs_, x)))
                     throw std::invalid_argument("unroll_closure: an initial node's input is not the initial input");
         }
     }
 
-    // The system part of a valuation.
-    // The system variables that tell states apart: all but those the counterstrategy's
-    // states do not carry (Counterstrategy::dropped_vars).
-    static std::vector<uint32_t> compared_variables(std::vector<uint32_t> sys, const std::vector<uint32_t>& dropped) {
-        std::erase_if(sys, [&](uint32_t y) { return std::binary_search(dropped.begin(), dropped.end(), y); });
-        return sys;
+    // Those of `vars` that the counterstrategy's states carry (the ones that tell them apart).
+    [[nodiscard]] std::vector<uint32_t> carried(std::vector<uint32_t> vars) const {
+        std::erase_if(vars, [&](uint32_t v) { return !carries(cs_, v); });
+        return vars;
     }
 
-    [[nodiscard]] bool dropped(uint32_t v) const {
-        return std::binary_search(cs_.dropped_vars.begin(), cs_.dropped_vars.end(), v);
-    }
-
+    // The system part of a valuation, on the compared variables.
     [[nodiscard]] Valuation reply_of(const Valuation& v) const {
         Valuation r;
         for (const uint32_t y : compared_) r.push_back(v.at(y));

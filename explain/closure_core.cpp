@@ -40,21 +40,20 @@ std::vector<uint32_t> smallest_start(const Counterstrategy& cs, const NodeGraph&
 // Any such values do: no system initial condition reads them (SolveOptions::
 // counterstrategy_without_unread), nor anything after the start.
 Valuation real_initial_input(const Gr1Spec& spec, const Counterstrategy& cs, Valuation state, ResourceBudget* budget) {
-    std::vector<uint32_t> free;
-    for (const uint32_t v : cs.dropped_vars)
-        if (spec.variables[v].player == Player::Env) free.push_back(v);
-    if (free.empty()) return state;
+    const std::vector<uint32_t> inputs = variables_of(spec.variables, Player::Env);
+    if (std::all_of(inputs.begin(), inputs.end(), [&](uint32_t v) { return carries(cs, v); })) return state;
     encoder::Encoding env(spec.variables);
     env.cnf().charge_to(budget, "the initial input");
     for (const auto& c : spec.part(Part::EnvInit)) env.add(c.formula, 0);
     env.ensure_step(0);
     std::vector<encoder::Lit> fixed;
-    for (const uint32_t v : variables_of(spec.variables, Player::Env))
-        if (!std::binary_search(free.begin(), free.end(), v)) fixed.push_back(env.value_literal(v, state[v], 0));
+    for (const uint32_t v : inputs)
+        if (carries(cs, v)) fixed.push_back(env.value_literal(v, state[v], 0));
     encoder::SatSolver solver = encoder::make_solver(env.cnf(), budget);
     if (!solver.solve(fixed)) throw std::logic_error("the counterstrategy's initial input satisfies no theta_e");
     const Valuation x = env.decode(solver, 0);
-    for (const uint32_t v : free) state[v] = x[v];
+    for (const uint32_t v : inputs)
+        if (!carries(cs, v)) state[v] = x[v];
     return state;
 }
 

@@ -126,14 +126,11 @@ void init_candidates(const Gr1Spec& spec, const Explanation& e, std::vector<Repa
     if (!e.result.counterstrategy) return;
     const Counterstrategy& cs = *e.result.counterstrategy;
     std::set<Situation> starts;
-    const auto carried = [&](uint32_t v) {
-        return !std::binary_search(cs.dropped_vars.begin(), cs.dropped_vars.end(), v);
-    };
     for (const uint32_t k : cs.initial) {
         if (k >= cs.nodes.size()) continue;
         Situation s;
         for (uint32_t v = 0; v < spec.variables.size() && v < cs.nodes[k].state.size(); ++v)
-            if (spec.variables[v].player == Player::Env && nameable(spec.variables[v]) && carried(v))
+            if (spec.variables[v].player == Player::Env && nameable(spec.variables[v]) && carries(cs, v))
                 s.input.push_back({v, cs.nodes[k].state[v]});
         if (!s.input.empty()) starts.insert(std::move(s));
     }

@@ -51,27 +51,6 @@ uint64_t Arena::bytes() const {
     return b + initial.bytes() + env_init.bytes() + sys_init.bytes();
 }
 
-std::vector<uint32_t> unread_variables(const Gr1Spec& spec) {
-    std::vector<bool> read(spec.variables.size(), false);
-    for (const Part p : {Part::EnvTrans, Part::SysTrans, Part::EnvGoals, Part::SysGoals})
-        for (const auto& c : spec.part(p))
-            for (const VarRef r : c.formula.support())
-                if (!r.next) read[r.var] = true;
-    std::vector<uint32_t> out;
-    for (uint32_t v = 0; v < read.size(); ++v)
-        if (!read[v] && spec.variables[v].lo != spec.variables[v].hi) out.push_back(v);
-    return out;
-}
-
-std::vector<uint32_t> unread_but_initial_inputs(const Gr1Spec& spec) {
-    std::vector<uint32_t> out = unread_variables(spec);
-    std::vector<bool> read(spec.variables.size(), false);
-    for (const auto& c : spec.part(Part::SysInit))
-        for (const VarRef r : c.formula.support()) read[r.var] = true;
-    std::erase_if(out, [&](uint32_t v) { return spec.variables[v].player == Player::Env && read[v]; });
-    return out;
-}
-
 namespace {
 
 // Which references of each variable some formula of `parts` reads: [v] current, [n + v] next.
@@ -83,6 +62,25 @@ std::vector<bool> references(const Gr1Spec& spec, std::initializer_list<Part> pa
             for (const VarRef r : c.formula.support()) read[r.var + (r.next ? n : 0)] = true;
     return read;
 }
+
+}  // namespace
+
+std::vector<uint32_t> unread_variables(const Gr1Spec& spec) {
+    const std::vector<bool> read = references(spec, {Part::EnvTrans, Part::SysTrans, Part::EnvGoals, Part::SysGoals});
+    std::vector<uint32_t> out;
+    for (uint32_t v = 0; v < spec.variables.size(); ++v)  // [v]: the current value
+        if (!read[v] && spec.variables[v].lo != spec.variables[v].hi) out.push_back(v);
+    return out;
+}
+
+std::vector<uint32_t> unread_but_initial_inputs(const Gr1Spec& spec) {
+    std::vector<uint32_t> out = unread_variables(spec);
+    const std::vector<bool> read = references(spec, {Part::SysInit});  // [v]: current; no SysInit reads next
+    std::erase_if(out, [&](uint32_t v) { return spec.variables[v].player == Player::Env && read[v]; });
+    return out;
+}
+
+namespace {
 
 std::vector<Formula> pieces(const Gr1Spec& spec, Part p) {
     std::vector<Formula> out;

@@ -506,8 +506,8 @@ CriticalProofs critical_guarantees(const Gr1Spec& spec, const Arena& arena, Init
     // read. The starts come from real inputs (one group each); a system initial condition
     // must not read an input's placeholder, or a start could not be read off its state.
     const std::vector<uint32_t> droppable = unread_but_initial_inputs(spec);
-    for (const uint32_t v : arena.dropped_vars)
-        if (!std::binary_search(droppable.begin(), droppable.end(), v)) return out;
+    if (!std::includes(droppable.begin(), droppable.end(), arena.dropped_vars.begin(), arena.dropped_vars.end()))
+        return out;
     Prover prover(spec, arena, init, candidates.sys_trans, budget);
     out.without_goals = prover.without_goals();
     // Goals while their fixpoints stay within the safeties' budget (a spec whose fixpoint

@@ -1,6 +1,7 @@
 // The explicit controller and counterstrategy that the solver produces.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -58,6 +59,11 @@ struct Counterstrategy {
     // with, and an initial node's input may fail theta_e there. Sorted.
     std::vector<uint32_t> dropped_vars;
 };
+
+// Whether the states of `cs` carry variable `v` (it is not among Counterstrategy::dropped_vars).
+[[nodiscard]] inline bool carries(const Counterstrategy& cs, uint32_t v) {
+    return !std::binary_search(cs.dropped_vars.begin(), cs.dropped_vars.end(), v);
+}
 
 // The bytes a machine holds (its nodes, their valuations and successor lists), for the
 // memory account of the phases that keep one.
