@@ -1,5 +1,6 @@
 // gr1x check: the verdict and, in a sentence or two, why.
 #include <chrono>
+#include <cstdint>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -22,7 +23,7 @@ nlohmann::json result_json(const Gr1Spec& spec, const SolveResult& r, const RunS
     nlohmann::json j{{"verdict", r.realizable ? "realizable" : "unrealizable"},
                      {"init", init_semantics_name(spec.init)},
                      {"unsatisfiable", d.unsatisfiable},
-                     {"vacuous", d.vacuous},
+                     {"vacuous", d.vacuity_unknown ? nlohmann::json(nullptr) : nlohmann::json(d.vacuous)},
                      {"kind", failure_kind_json(d.failure)},
                      {"goal", goal_json(spec, d)},
                      {"summary", d.summary},
@@ -38,6 +39,8 @@ nlohmann::json result_json(const Gr1Spec& spec, const SolveResult& r, const RunS
                   {"dropped_variables", r.stats.dropped_variables},
                   {"lost_states_pruned", r.stats.lost_states_pruned},
                   {"expanded_states", r.stats.expanded_states},
+                  {"decided_on_part", r.stats.decided_on_part},
+                  {"arena_builds", r.stats.arena_builds},
                   {"env_moves", r.stats.env_moves},
                   {"edges", r.stats.edges},
                   {"arena_bytes", r.stats.arena_bytes},
@@ -64,7 +67,7 @@ void print_text(const Gr1Spec& spec, const SolveResult& r) {
     }
 }
 
-int run_check(const CommonOptions& o, bool exact, bool stop_at_deadlock) {
+int run_check(const CommonOptions& o, bool exact, bool stop_at_deadlock, uint64_t grow_from) {
     const auto start = std::chrono::steady_clock::now();
     const Gr1Spec spec = load(o);
     RunStats run;
@@ -73,6 +76,7 @@ int run_check(const CommonOptions& o, bool exact, bool stop_at_deadlock) {
     so.diagnose = true;
     so.exact_counts = exact;
     so.stop_at_forced_deadlock = stop_at_deadlock;
+    so.grow_from_states = grow_from;
     ResourceBudget budget(limits_of(so));
     const SolveResult r = solve(spec, so, budget);
     clear_progress(so);
@@ -106,7 +110,13 @@ Command add_check(CLI::App& app) {
     cmd->add_flag("--stop-at-deadlock", *stop,
                   "stop building the game as soon as the environment can force a deadlock from the start "
                   "on the part built (decides such specs early; costs up to about 1.6x on others)");
-    return {cmd, [o, exact, stop] { return run_check(*o, *exact, *stop); }};
+    auto grow = std::make_shared<uint64_t>(0);
+    cmd->add_option("--grow-from", *grow,
+                    "build the game to this many states first and, while the part built decides nothing, to "
+                    "four times as many, up to --max-states (decides early the specs that a part of the game "
+                    "decides; on the others the earlier builds cost a third to 1.3 times the last)")
+        ->type_name("UINT:COUNT");
+    return {cmd, [o, exact, stop, grow] { return run_check(*o, *exact, *stop, *grow); }};
 }
 
 }  // namespace gr1x::cli

@@ -213,6 +213,22 @@ void stats_line(std::ostream& out, const std::string& phase, double seconds, con
     out << line.str() << "\n";
 }
 
+// What the arena line adds in parentheses: the reductions applied and where the build stopped.
+std::string arena_notes(const SolveStats& v) {
+    std::string out;
+    if (v.dropped_variables > 0)
+        out += " (" + std::to_string(v.dropped_variables) + (v.dropped_variables == 1 ? " variable" : " variables") +
+               " that no transition or goal reads currently left out of the state)";
+    if (v.lost_states_pruned) out += " (replies into states lost by a current-state guarantee left out)";
+    if (v.decided_on_part)
+        out += " (decided on the part built: " + with_commas(v.expanded_states) +
+               " states expanded, the others counted as won and as lost; " + std::to_string(v.arena_builds) +
+               (v.arena_builds == 1 ? " build)" : " builds)");
+    else if (v.expanded_states < v.states)
+        out += " (stopped at a forced deadlock after expanding " + with_commas(v.expanded_states) + " states)";
+    return out;
+}
+
 }  // namespace
 
 RunStats run_stats(double parse_seconds, const SolveStats& solve, std::string extraction_phase,
@@ -232,15 +248,7 @@ void print_stats(std::ostream& out, const RunStats& s) {
     stats_line(out, "parse", s.parse_seconds, "");
     stats_line(out, "arena build", v.arena_seconds,
                with_commas(v.states) + " states, " + with_commas(v.env_moves) + " env moves, " + with_commas(v.edges) +
-                   " edges, " + with_commas(v.arena_bytes) + " bytes" +
-                   (v.dropped_variables > 0 ? " (" + std::to_string(v.dropped_variables) +
-                                                  (v.dropped_variables == 1 ? " variable" : " variables") +
-                                                  " that no transition or goal reads currently left out of the state)"
-                                            : "") +
-                   (v.lost_states_pruned ? " (replies into states lost by a current-state guarantee left out)" : "") +
-                   (v.expanded_states < v.states ? " (stopped at a forced deadlock after expanding " +
-                                                       with_commas(v.expanded_states) + " states)"
-                                                 : ""));
+                   " edges, " + with_commas(v.arena_bytes) + " bytes" + arena_notes(v));
     stats_line(out, "fixpoint", v.fixpoint_seconds,
                std::to_string(v.fixpoint_iterations) + " iterations, " + with_commas(v.attractor_passes) +
                    " attractor passes");

@@ -55,9 +55,8 @@ void note_undecided(const MinimalCore& m, Explanation& e) {
 // fixed parts alone are unrealizable (in Spectra, often a monitor or counter that cannot
 // follow the environment). The generated constraints named are those of the deadlocks that
 // they alone forbid, or else those the SAT core used; at most kNamedSources.
-void note_empty_core(const Gr1Spec& spec, Explanation& e) {
-    constexpr size_t kNamedSources = 4;
-    if (!e.verified || core_size(e.core) > 0) return;
+// The safety conjuncts of the deadlocks whose moves only generated constraints forbid.
+std::vector<uint32_t> generated_only_safety(const Gr1Spec& spec, const Explanation& e) {
     std::vector<uint32_t> used;
     for (const DeadlockCase& d : e.deadlocks) {
         const bool user = std::any_of(d.safety.begin(), d.safety.end(), [&](uint32_t k) {
@@ -65,6 +64,13 @@ void note_empty_core(const Gr1Spec& spec, Explanation& e) {
         });
         if (!user) used.insert(used.end(), d.safety.begin(), d.safety.end());
     }
+    return used;
+}
+
+void note_empty_core(const Gr1Spec& spec, Explanation& e) {
+    constexpr size_t kNamedSources = 4;
+    if (!e.verified || core_size(e.core) > 0) return;
+    const std::vector<uint32_t> used = generated_only_safety(spec, e);
     std::vector<std::string> sources = generated_sources(spec, used.empty() ? e.sat_core.safety : used);
     const size_t more = sources.size() > kNamedSources ? sources.size() - kNamedSources : 0;
     sources.resize(sources.size() - more);
@@ -91,7 +97,32 @@ void fall_back_to_realizability(RealizabilityOracle& oracle, Explanation& e) {
 // result is the deletion-minimal core seeded by the SAT core, which --minimize reports.
 // `seed_unrealizable`: the core is unrealizable by construction (a closure), so it is
 // checked only when deletion removes nothing (a removal's check shows the rest unrealizable).
-MinimalCore trim(RealizabilityOracle& oracle, Explanation& e, bool seed_unrealizable) {
+// When a deadlock's moves are forbidden by generated constraints alone (a monitor that
+// cannot follow the environment), the core may need no guarantee of the user's: the
+// empty set is checked first (one check; deletion would make one per member), and is the
+// core when it is unrealizable. The check counts in e.verify_checks either way.
+std::optional<MinimalCore> empty_core(const Gr1Spec& spec, RealizabilityOracle& oracle, Explanation& e) {
+    if (core_size(e.core) == 0 || generated_only_safety(spec, e).empty()) return std::nullopt;
+    const std::vector<bool> none(oracle.groups().size(), false);
+    const uint32_t before = oracle.checks();
+    const std::optional<bool> r = oracle.try_realizable(none);
+    MinimalCore m;
+    m.realizability_checks = oracle.checks() - before;
+    m.plain_deletion_checks = static_cast<uint32_t>(oracle.groups().size() + 1);
+    e.verify_checks += m.realizability_checks;
+    if (r.value_or(true)) return std::nullopt;
+    return m;
+}
+
+MinimalCore trim(const Gr1Spec& spec, RealizabilityOracle& oracle, Explanation& e, bool seed_unrealizable) {
+    if (const std::optional<MinimalCore> none = empty_core(spec, oracle, e)) {
+        e.notes.push_back(
+            "a deadlock's moves are forbidden by generated constraints alone, and without any guarantee of the "
+            "SAT core the specification is still unrealizable: those guarantees were removed");
+        e.core = core_of(none->core);
+        e.core_minimal = true;
+        return *none;
+    }
     const std::vector<bool> seed = keep_vector(oracle.groups(), e.core);
     const MinimalCore m = minimize_core(oracle, seed, MinimizeMethod::Deletion, seed_unrealizable);
     e.verify_checks += m.realizability_checks;
@@ -253,7 +284,7 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
         }
         if (open && !oracle.focus(keep, focus_limits(e, core_size(e.core))))
             e.notes.push_back("the core's arena is too large to label: each check builds its own");
-        trimmed = trim(oracle, e, closure.found && !closure.checked);
+        trimmed = trim(spec, oracle, e, closure.found && !closure.checked);
     }
     if (!e.verified) {
         e.notes.push_back("falling back to minimization by realizability over every guarantee");

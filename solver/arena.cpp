@@ -178,9 +178,20 @@ public:
 
     Arena build() {
         add_initial_states();
+        capping_ = options_.stop_at_states > 0;
         for (uint32_t s = 0; s < states_.size(); ++s) {
             const uint32_t first = a_.num_moves();
-            expand(s);
+            if (capping_ && states_.size() > options_.stop_at_states) {
+                a_.capped = true;
+                break;
+            }
+            try {
+                expand(s);
+            } catch (const CapReached&) {
+                undo_expansion(first);
+                a_.capped = true;
+                break;
+            }
             if (!watch_) continue;
             if (watch_->watching()) {
                 watch_->expanded(a_, s, first, a_.num_moves());
@@ -271,7 +282,26 @@ private:
     }
 
     void check_states() {
+        if (capping_ && states_.size() > options_.stop_at_states) throw CapReached{};
         budget_.check_states(states_.size(), [this] { return how_far(); });
+    }
+
+    // Thrown through the move enumeration when the cap is passed while a state is expanded.
+    struct CapReached {};
+
+    // Forgets the moves and edges of the state whose expansion began at move `first` (the
+    // states it found stay, unexpanded and without incoming edge).
+    void undo_expansion(uint32_t first) {
+        const uint32_t edges = first < a_.edge_begin.size() ? a_.edge_begin[first] : a_.num_edges();
+        a_.move_begin.resize(explored_);
+        a_.move_state.resize(first);
+        a_.move_input.resize(first);
+        a_.edge_begin.resize(first);
+        a_.edge_target.resize(edges);
+        for (auto& g : edge_goals_) {
+            g.words.resize((size_t{edges} + 63) / 64);
+            if (edges % 64 != 0 && !g.words.empty()) g.words.back() &= (uint64_t{1} << (edges % 64)) - 1;
+        }
     }
 
     uint32_t intern_input(const int32_t* next_values) {
@@ -504,6 +534,7 @@ private:
     PodVector<uint32_t> group_of_;  // while the initial states are enumerated
     uint64_t explored_ = 0;
     bool some_move_without_reply_ = false;  // a deadlock to force is known
+    bool capping_ = false;                  // ArenaOptions::stop_at_states, while states are expanded
     std::optional<ForcedDeadlock> watch_;   // ArenaOptions::stop_at_forced_deadlock, once there is one
     uint64_t ticks_ = 0;
     std::chrono::steady_clock::time_point last_progress_;

@@ -33,6 +33,8 @@ struct Arena {
     // and the other states have no move (won by the system: the game is lost all the same).
     uint32_t expanded = 0;
     [[nodiscard]] bool complete() const { return expanded == num_states(); }
+    // The build stopped at ArenaOptions::stop_at_states (the states not expanded have no move).
+    bool capped = false;
 
     PodVector<uint64_t> packed;       // codec.words() words per state
     PodVector<uint32_t> move_begin;   // state -> its moves [move_begin[s], move_begin[s+1])
@@ -92,6 +94,11 @@ struct ArenaOptions {
     // reply on, state by state (forced_deadlock.h). The arena is then partial
     // (Arena::complete()).
     std::optional<InitSemantics> stop_at_forced_deadlock;
+    // Stop expanding, instead of failing, once more than this many states are known (0: no
+    // such cap; the initial states are always all enumerated, within limits.max_states): the
+    // state being expanded loses its moves again and the arena is partial, with
+    // Arena::capped set. partial_game.h decides the game on such a part when it can.
+    uint64_t stop_at_states = 0;
 };
 
 // The variables whose current value no transition or goal of `spec` reads.

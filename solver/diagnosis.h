@@ -19,8 +19,9 @@ std::string_view failure_name(Failure f);  // "none", "deadlock", "livelock"
 
 struct Diagnosis {
     bool realizable = false;
-    bool vacuous = false;        // realizable only because the environment cannot keep its assumptions
-    bool unsatisfiable = false;  // the robot fails whatever the environment does
+    bool vacuous = false;          // realizable only because the environment cannot keep its assumptions
+    bool vacuity_unknown = false;  // decided on a part of the arena that cannot tell (partial_game.h)
+    bool unsatisfiable = false;    // the robot fails whatever the environment does
     Failure failure = Failure::None;
     std::optional<uint32_t> culprit_goal;     // index in SysGoals: the first goal whose addition fails
     std::vector<uint32_t> unreachable_goals;  // system goals that hold on no reachable move (whole arenas only)

@@ -1,11 +1,15 @@
 #include "solver/solve.h"
 
+#include <algorithm>
 #include <chrono>
+#include <string>
 
 #include "solver/arena.h"
 #include "solver/env_fixpoint.h"
+#include "solver/partial_game.h"
 #include "solver/strategy_builder.h"
 #include "solver/sys_fixpoint.h"
+#include "spec/invariant.h"
 
 namespace gr1x {
 
@@ -42,6 +46,40 @@ SolveCounts count(const Arena& a, const Bitset& w, bool exact) {
     return c;
 }
 
+// The arena's size and its initial facts.
+void record_arena(SolveResult& result, const Arena& arena) {
+    result.stats.states = arena.num_states();
+    result.stats.dropped_variables = static_cast<uint32_t>(arena.dropped_vars.size());
+    result.stats.lost_states_pruned = arena.pruned;
+    result.stats.expanded_states = arena.expanded;
+    result.stats.env_moves = arena.num_moves();
+    result.stats.edges = arena.num_edges();
+    result.stats.arena_bytes = arena.bytes();
+    result.env_init_satisfiable = arena.num_init_groups() > 0;
+    result.init_satisfiable = !arena.init_group_states.empty();
+    result.env_without_sys_init = false;
+    for (uint32_t g = 0; g < arena.num_init_groups(); ++g)
+        result.env_without_sys_init |= arena.init_group_begin[g] == arena.init_group_begin[g + 1];
+}
+
+// The verdict on a part of the arena (ArenaOptions::stop_at_states), into `result`, when
+// the part decides it (partial_game.h); `result` then holds the whole answer.
+bool decided_on_part(const Gr1Spec& spec, Arena& arena, InitSemantics init, const SolveOptions& options,
+                     const ResourceBudget& budget, SolveResult& result) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto v = decide_on_part(spec, arena, init, options.diagnose, budget);
+    if (!v) return false;
+    result.stats.decided_on_part = true;
+    result.realizable = v->realizable;
+    result.diagnosis = v->diagnosis;
+    result.stats.fixpoint_iterations = v->fixpoint_iterations;
+    result.stats.attractor_passes = v->attractor_passes;
+    result.stats.fixpoint_seconds = seconds_since(t0);
+    result.counts.reachable = arena.num_states();
+    if (options.keep_arena) result.arena = std::move(arena);
+    return true;
+}
+
 }  // namespace
 
 ResourceLimits limits_of(const SolveOptions& options) {
@@ -68,26 +106,41 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const Resour
     const bool lost_replies_omissible = options.counterstrategy_without_lost_replies && counterstrategy_only;
     ao.prune_lost_states = options.prune_lost_states && (verdict_only || lost_replies_omissible);
     if (options.stop_at_forced_deadlock && verdict_only) ao.stop_at_forced_deadlock = init;
-    Arena arena = build_arena(spec, ao, budget);
+    const uint64_t max_states = budget.limits().max_states;
+    uint64_t cap = verdict_only && options.decide_on_part ? max_states : 0;
+    if (verdict_only && options.grow_from_states > 0) cap = std::min(options.grow_from_states, max_states);
+    Arena arena;
+    for (;;) {
+        ao.stop_at_states = cap;
+        arena = build_arena(spec, ao, budget);
+        ++result.stats.arena_builds;
+        if (!arena.capped) break;
+        result.stats.arena_seconds = seconds_since(t0);
+        record_arena(result, arena);
+        if (decided_on_part(spec, arena, init, options, budget, result)) return result;
+        budget.release(arena.bytes());
+        if (cap >= max_states) {
+            budget.check_states(arena.num_states(), [&] {
+                return "while building the arena, after " + std::to_string(arena.expanded) + " of " +
+                       std::to_string(arena.num_states()) + " states were expanded (" +
+                       std::to_string(arena.num_edges()) + " edges), where the part built does not decide the game";
+            });
+            GR1X_ASSERT(false);  // the cap was passed, so the limit is
+        }
+        // Initial states beyond the cap come along whatever it is.
+        cap = std::min(std::max<uint64_t>(cap, arena.num_states()) * 4, max_states);
+        arena = Arena{};
+    }
     if (!arena.complete() && options.diagnose && !cooperatively_satisfiable(arena, init)) {
         // The part built cannot tell an unsatisfiable spec from an unrealizable one.
         budget.release(arena.bytes());
         arena = Arena{};
         ao.stop_at_forced_deadlock.reset();
+        ao.stop_at_states = 0;
         arena = build_arena(spec, ao, budget);
     }
     result.stats.arena_seconds = seconds_since(t0);
-    result.stats.states = arena.num_states();
-    result.stats.dropped_variables = static_cast<uint32_t>(arena.dropped_vars.size());
-    result.stats.lost_states_pruned = arena.pruned;
-    result.stats.expanded_states = arena.expanded;
-    result.stats.env_moves = arena.num_moves();
-    result.stats.edges = arena.num_edges();
-    result.stats.arena_bytes = arena.bytes();
-    result.env_init_satisfiable = arena.num_init_groups() > 0;
-    result.init_satisfiable = !arena.init_group_states.empty();
-    for (uint32_t g = 0; g < arena.num_init_groups(); ++g)
-        result.env_without_sys_init |= arena.init_group_begin[g] == arena.init_group_begin[g + 1];
+    record_arena(result, arena);
 
     t0 = std::chrono::steady_clock::now();
     SysFixpointOptions fo;

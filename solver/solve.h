@@ -53,6 +53,15 @@ struct SolveOptions {
     // the verdict and its kind (a deadlock) are known; the counts then cover the part built.
     // Off by default: watching costs about as much again per edge as building it.
     bool stop_at_forced_deadlock = false;
+    // Verdict only: when max_states is reached while the states are expanded, decide the
+    // game on the part built (partial_game.h) before giving up; so within a nested budget's
+    // cap of states.
+    bool decide_on_part = true;
+    // Verdict only: build the arena to at most this many states first and, while the part
+    // built does not decide the game, again to four times as many, up to max_states (0:
+    // the whole arena at once). Where no part decides, the earlier builds cost a third to 1.3
+    // times the last.
+    uint64_t grow_from_states = 0;
     std::function<void(const Progress&)> progress;  // called about once a second, may be empty
     // Hand the arena back in SolveResult::arena (for analyses on the same game graph).
     bool keep_arena = false;
@@ -73,7 +82,9 @@ struct SolveStats {
     uint64_t states = 0;
     uint32_t dropped_variables = 0;   // left out of the state (SolveOptions::drop_unread_variables)
     bool lost_states_pruned = false;  // SolveOptions::prune_lost_states applied
-    uint64_t expanded_states = 0;     // < states: stopped at a forced deadlock (the rest unexpanded)
+    uint64_t expanded_states = 0;     // < states: stopped at a forced deadlock, or decided on a part
+    bool decided_on_part = false;     // by partial_game.h, on the states expanded
+    uint32_t arena_builds = 0;        // more than 1 with SolveOptions::grow_from_states
     uint64_t env_moves = 0;
     uint64_t edges = 0;
     uint64_t arena_bytes = 0;

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <initializer_list>
 #include <map>
 #include <set>
@@ -185,6 +186,49 @@ TEST(Arena, EqualsBruteForceOnRandomSpecs) {
         EXPECT_EQ(reduced.dropped_vars, unread_variables(spec));
         check_arena(spec, reduced, seed);
     }
+}
+
+// A build stopped at a cap of states (ArenaOptions::stop_at_states) is the whole arena's
+// beginning: the same states in the same order, the expanded ones with exactly their moves,
+// edges and goal labels, the others without moves; no edge leads beyond the states listed.
+void expect_prefix(const Arena& part, const Arena& whole, uint64_t seed) {
+    ASSERT_TRUE(part.capped) << "seed " << seed;
+    ASSERT_LT(part.expanded, part.num_states()) << "seed " << seed;
+    ASSERT_LE(part.num_states(), whole.num_states()) << "seed " << seed;
+    EXPECT_TRUE(std::equal(part.packed.begin(), part.packed.end(), whole.packed.begin())) << "seed " << seed;
+    const uint32_t moves = whole.move_begin[part.expanded];
+    const uint32_t edges = whole.edge_begin[moves];
+    ASSERT_EQ(part.num_moves(), moves) << "seed " << seed;
+    ASSERT_EQ(part.num_edges(), edges) << "seed " << seed;
+    for (uint32_t s = 0; s <= part.num_states(); ++s)
+        EXPECT_EQ(part.move_begin[s], whole.move_begin[std::min(s, part.expanded)]) << "seed " << seed;
+    for (uint32_t e = 0; e < edges; ++e) {
+        EXPECT_EQ(part.edge_target[e], whole.edge_target[e]) << "seed " << seed;
+        for (size_t g = 0; g < whole.sys_goals.size(); ++g)
+            EXPECT_EQ(part.sys_goals[g].test(e), whole.sys_goals[g].test(e)) << "seed " << seed;
+    }
+    EXPECT_EQ(part.init_group_states.size(), whole.init_group_states.size()) << "seed " << seed;
+}
+
+TEST(Arena, AStopAtACapOfStatesIsTheWholeArenasBeginning) {
+    uint64_t stopped = 0;
+    for (uint64_t seed = 1; seed <= kSeeds; ++seed) {
+        test::RandomSpecOptions o;
+        o.transition_goals = seed % 2 == 0;
+        const Gr1Spec spec = test::random_spec(seed, o);
+        const Arena whole = build_arena(spec);
+        const uint64_t starts = whole.init_group_states.size();
+        for (const uint64_t cap : {starts + 1, (starts + whole.num_states()) / 2}) {
+            if (cap >= whole.num_states()) continue;
+            ArenaOptions options;
+            options.stop_at_states = cap;
+            const Arena part = build_arena(spec, options);
+            expect_prefix(part, whole, seed);
+            EXPECT_LE(part.num_states(), whole.num_states());
+            ++stopped;
+        }
+    }
+    EXPECT_GT(stopped, kSeeds / 2);
 }
 
 TEST(Arena, DropsOnlyTheVariablesReadNowhereInTheCurrentState) {

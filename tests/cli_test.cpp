@@ -240,6 +240,43 @@ TEST(Cli, StopAtDeadlockKeepsTheVerdictAndSaysHowFarItBuilt) {
         << text.output;
 }
 
+// A part of the game decides: the robot counts y up from 0 at will (100 states), and its
+// goal y = 0 is won by staying. Growing from 1 state, or stopping at 50, the part built
+// decides with the whole game's verdict; whether the robot could win vacuously stays
+// unknown (it can walk to where the part ends). With the goal y = 99 no part without
+// y = 99 decides, and --max-states stops.
+TEST(Cli, APartOfTheGameDecidesOrTheLimitSaysItDoesNot) {
+    const std::string text =
+        "[INPUT]\na\n[OUTPUT]\ny:0...99\n[SYS_INIT]\ny = 0\n[SYS_TRANS]\n"
+        "y' = y | y' = y + 1\n[SYS_LIVENESS]\n";
+    const std::string stay = temp("gr1x_cli_part_stay.structuredslugs");
+    std::ofstream(stay) << text << "y = 0\n";
+    const auto whole = gr1x("check -q --json " + stay);
+    ASSERT_EQ(whole.exit_code, 10) << whole.output;
+    const auto w = nlohmann::json::parse(whole.output);
+    EXPECT_EQ(w["stats"]["states"], 100);  // a is read by nothing: left out of the state
+    EXPECT_EQ(w["stats"]["decided_on_part"], false);
+    for (const std::string how : {"--grow-from 1", "--max-states 50"}) {
+        const auto part = gr1x("check -q --json " + how + " " + stay);
+        ASSERT_EQ(part.exit_code, 10) << how << part.output;
+        const auto p = nlohmann::json::parse(part.output);
+        EXPECT_EQ(p["stats"]["decided_on_part"], true) << how;
+        EXPECT_LT(p["stats"]["expanded_states"], p["stats"]["states"]) << how;
+        EXPECT_LE(p["stats"]["states"], 60) << how;
+        EXPECT_EQ(p["verdict"], w["verdict"]) << how;
+        // The robot could walk to where the part ends, where the environment is stuck.
+        EXPECT_TRUE(p["vacuous"].is_null()) << how;
+        EXPECT_NE(p["summary"].get<std::string>().find("decided on a part of the game"), std::string::npos);
+    }
+    EXPECT_GT(nlohmann::json::parse(gr1x("check -q --json --grow-from 1 " + stay).output)["stats"]["arena_builds"], 1);
+    const std::string reach = temp("gr1x_cli_part_reach.structuredslugs");
+    std::ofstream(reach) << text << "y = 99\n";
+    EXPECT_EQ(gr1x("check -q --grow-from 1 " + reach).exit_code, 10);
+    const auto stopped = gr1x("check -q --max-states 50 " + reach);
+    EXPECT_EQ(stopped.exit_code, 3) << stopped.output;
+    EXPECT_NE(stopped.output.find("the part built does not decide the game"), std::string::npos) << stopped.output;
+}
+
 TEST(Cli, BadInputNamesFileAndLineWithExitCode2) {
     const std::string bad = temp("gr1x_cli_bad.structuredslugs");
     std::ofstream(bad) << "[INPUT]\na\n[OUTPUT]\nb\n[SYS_TRANS]\nb' -> nope\n";

@@ -4,6 +4,7 @@
 // verdicts on the shared oracle corpus.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -248,6 +249,52 @@ std::string early_stop_disagreement(const Gr1Spec& spec, const ReferenceResult& 
 // reference's) and the kind of failure (the whole arena's).
 TEST(DifferentialRandom, StopAtForcedDeadlockKeepsVerdictAndKind) {
     expect_agreement(310'000, early_stop_disagreement, 100);
+}
+
+// What differs between solve() deciding on parts of the arena and the whole arena's answer
+// (the verdict the reference's, the diagnosis the whole solve's); "" when nothing. Two ways
+// to a part: growing from one state (1, 4, 16, ... states), and the state limit at half
+// the reachable states. `decided`: some part decided.
+std::string partial_disagreement(const Gr1Spec& spec, const ReferenceResult& ref, InitSemantics init, bool& decided) {
+    SolveOptions options;
+    options.init = init;
+    options.diagnose = true;
+    const SolveResult whole = solve(spec, options);
+    if (whole.stats.arena_builds != 1 || whole.stats.expanded_states != whole.stats.states)
+        return "the whole solve stopped on a part";
+    const auto differs = [&](const SolveResult& r, const std::string& how) -> std::string {
+        if (r.realizable != ref.realizable(init)) return how + ": verdict differs from the reference";
+        if (!r.diagnosis) return {};
+        const Diagnosis& a = *r.diagnosis;
+        const Diagnosis& b = *whole.diagnosis;
+        decided = decided || r.stats.expanded_states < r.stats.states;
+        if (a.vacuity_unknown) return r.realizable && !a.vacuous ? "" : how + ": vacuity unknown but said";
+        if (a.vacuous != b.vacuous || a.unsatisfiable != b.unsatisfiable || a.failure != b.failure ||
+            a.culprit_goal != b.culprit_goal || a.summary != b.summary || a.findings != b.findings)
+            return how + ": diagnosis differs: " + a.summary + " / " + b.summary;
+        return {};
+    };
+    options.grow_from_states = 1;
+    if (auto what = differs(solve(spec, options), "growing from 1 state"); !what.empty()) return what;
+    options.diagnose = false;  // the verdict alone: no diagnosis to agree on
+    if (auto what = differs(solve(spec, options), "the verdict alone"); !what.empty()) return what;
+    options.diagnose = true;
+    options.grow_from_states = 0;
+    options.max_states = std::max<uint64_t>(ref.counts.reachable / 2, 1);
+    try {
+        const SolveResult r = solve(spec, options);
+        if (r.stats.states > options.max_states && r.stats.expanded_states == r.stats.states)
+            return "beyond the state limit with every state expanded";
+        return differs(r, "at the state limit");
+    } catch (const ResourceLimit&) {
+        return {};  // the part did not decide
+    }
+}
+
+// A part of the arena decides only what the whole arena says: the verdict (the
+// reference's) and the diagnosis (the whole solve's), on specs where a part decides.
+TEST(DifferentialRandom, APartOfTheArenaDecidesOnlyWhatTheWholeSays) {
+    expect_agreement(330'000, partial_disagreement, 20);
 }
 
 // docs/SLUGS.md 2.4's edge-case table, through solve().

@@ -54,11 +54,22 @@ struct Known {
     bool realizable;
 };
 constexpr Known kKnown[] = {
-    {"basic.spectra", true},          {"unrealizable.spectra", false},     {"enums_ints.spectra", true},
-    {"prev.spectra", true},           {"pattern.spectra", true},           {"predicate.spectra", true},
-    {"monitor.spectra", true},        {"counter.spectra", true},           {"state_invariant.spectra", false},
-    {"past.spectra", true},           {"parameters.spectra", true},        {"justice_next.spectra", true},
-    {"door_deadlock.spectra", false}, {"monitor_conflict.spectra", false},
+    {"basic.spectra", true},
+    {"unrealizable.spectra", false},
+    {"enums_ints.spectra", true},
+    {"prev.spectra", true},
+    {"pattern.spectra", true},
+    {"predicate.spectra", true},
+    {"monitor.spectra", true},
+    {"counter.spectra", true},
+    {"state_invariant.spectra", false},
+    {"past.spectra", true},
+    {"parameters.spectra", true},
+    {"justice_next.spectra", true},
+    {"door_deadlock.spectra", false},
+    {"monitor_conflict.spectra", false},
+    {"monitor_or_guarantees.spectra", false},
+    {"monitor_and_guarantees.spectra", false},
 };
 
 TEST(SpectraReader, EveryConstructSpecHasItsKnownVerdict) {

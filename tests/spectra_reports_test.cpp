@@ -99,6 +99,46 @@ TEST(SpectraReports, AnEmptyCoreNamesTheMonitorThatCannotFollow) {
     EXPECT_TRUE(test::reference_solve(without_monitor).realizable(InitSemantics::EnvAllSysExists));
 }
 
+// The names of a core's sentences (explain --json), all named gars.
+std::set<std::string> core_names(const nlohmann::json& core) {
+    std::set<std::string> names;
+    for (const auto& s : core["sentences"]) {  // "gar name: ..."
+        const std::string text = s["text"].get<std::string>();
+        names.insert(text.substr(4, text.find(':') - 4));
+    }
+    return names;
+}
+
+// A deadlock that the monitor's clauses alone forbid: the empty set is checked first and
+// is the core when the reference finds it unrealizable; when it is not (the second spec),
+// deletion finds the minimal core as before.
+TEST(SpectraReports, AMonitorsDeadlockTriesTheEmptyCoreFirst) {
+    const std::string alone = test::source_path("tests/data/spectra/monitor_or_guarantees.spectra");
+    const auto r = test::run_command(gr1x("explain --json --fixes 0 " + quoted(alone)), false);
+    ASSERT_EQ(r.exit_code, 20) << r.output;
+    const auto j = nlohmann::json::parse(r.output);
+    EXPECT_TRUE(j["core"]["verified"].get<bool>());
+    EXPECT_TRUE(j["core"]["minimal"].get<bool>());
+    EXPECT_TRUE(j["core"]["sentences"].empty()) << j["core"]["sentences"].dump();
+    EXPECT_NE(j["core"]["notes"].dump().find("forbidden by generated constraints alone"), std::string::npos)
+        << j["core"]["notes"].dump();
+    EXPECT_FALSE(realizable_with(alone, {}));
+    const std::string both = test::source_path("tests/data/spectra/monitor_and_guarantees.spectra");
+    const auto r2 = test::run_command(gr1x("explain --json --fixes 0 " + quoted(both)), false);
+    ASSERT_EQ(r2.exit_code, 20) << r2.output;
+    const auto j2 = nlohmann::json::parse(r2.output);
+    const std::set<std::string> names = core_names(j2["core"]);
+    EXPECT_TRUE(j2["core"]["minimal"].get<bool>());
+    EXPECT_FALSE(names.empty());
+    EXPECT_TRUE(realizable_with(both, {}));
+    EXPECT_FALSE(realizable_with(both, names));
+    for (const std::string& n : names) {
+        std::set<std::string> fewer = names;
+        fewer.erase(n);
+        EXPECT_TRUE(realizable_with(both, fewer)) << "without " << n;
+    }
+}
+
 TEST(SpectraReports, HtmlMarksTheCoreLinesOfTheSpectraFile) {
     const std::string f = test::source_path(kDeadlock);
     const std::string html = temp_path("deadlock.html");
