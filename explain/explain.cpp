@@ -47,8 +47,8 @@ void note_undecided(const MinimalCore& m, Explanation& e) {
     e.notes.push_back(std::to_string(m.undecided) +
                       " realizability check(s) reached the cap of a check's own arena (16 times the spec's states, or "
                       "its arena's memory times the number of guarantees and at least 64 times) or the run's "
-                      "--max-states or --max-memory: their lines are kept, so the core is unrealizable but may not "
-                      "be minimal");
+                      "--max-states or --max-memory, where the part built did not decide: their lines are kept, so "
+                      "the core is unrealizable but may not be minimal");
 }
 
 // A note when the verified core names no guarantee of the user's: the assumptions with the
@@ -241,6 +241,9 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
     // Likewise the variables no formula reads currently: states that differ only there are one.
     so.counterstrategy_without_unread = options.unroll == UnrollMethod::Closure && !options.every_variable;
     so.keep_arena = true;
+    // At --max-states, a part of the arena where the environment wins still gives its
+    // counterstrategy (it stays among the states expanded).
+    so.counterstrategy_on_part = true;
     e.result = solve_for_explanation(spec, so, &budget);
     std::optional<Arena> arena = std::move(e.result.arena);
     e.result.arena.reset();

@@ -62,10 +62,33 @@ void record_arena(SolveResult& result, const Arena& arena) {
         result.env_without_sys_init |= arena.init_group_begin[g] == arena.init_group_begin[g + 1];
 }
 
+// The environment's winning strategy on `arena` (unrealizable), against what failed with
+// SolveOptions::counterstrategy_for_failure. On a part (partial_game.h) it stays among the
+// states expanded: the others are won by the system there.
+void add_counterstrategy(const Arena& arena, InitSemantics init, const SolveOptions& options, ResourceBudget& budget,
+                         SolveResult& result) {
+    if (options.progress) options.progress(Progress{"counterstrategy", arena.num_states(), arena.num_edges(), 0});
+    const auto counterstrategy_on = [&](const Arena& a) {
+        const EnvFixpoint efp = solve_env_fixpoint(a, true, &budget);
+        budget.hold(uint64_t{a.num_states()} * 4 * (2 + a.sys_goals.size() * a.env_goals.size()));
+        return build_counterstrategy(a, efp, init, &budget);
+    };
+    if (options.counterstrategy_for_failure && result.diagnosis) {
+        budget.hold(arena.bytes());  // the copy with fewer goals
+        const Arena failed = arena_of_failure(arena, *result.diagnosis);
+        result.counterstrategy = counterstrategy_on(failed);
+    } else {
+        result.counterstrategy = counterstrategy_on(arena);
+    }
+    result.counterstrategy->omits_lost_replies = arena.pruned;
+    result.counterstrategy->dropped_vars = arena.dropped_vars;
+}
+
 // The verdict on a part of the arena (ArenaOptions::stop_at_states), into `result`, when
-// the part decides it (partial_game.h); `result` then holds the whole answer.
+// the part decides it (partial_game.h); `result` then holds the whole answer, with the
+// counterstrategy when asked.
 bool decided_on_part(const Gr1Spec& spec, Arena& arena, InitSemantics init, const SolveOptions& options,
-                     const ResourceBudget& budget, SolveResult& result) {
+                     ResourceBudget& budget, SolveResult& result) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto v = decide_on_part(spec, arena, init, options.diagnose, budget);
     if (!v) return false;
@@ -76,6 +99,9 @@ bool decided_on_part(const Gr1Spec& spec, Arena& arena, InitSemantics init, cons
     result.stats.attractor_passes = v->attractor_passes;
     result.stats.fixpoint_seconds = seconds_since(t0);
     result.counts.reachable = arena.num_states();
+    const auto t1 = std::chrono::steady_clock::now();
+    if (!result.realizable && options.counterstrategy) add_counterstrategy(arena, init, options, budget, result);
+    result.stats.extraction_seconds = seconds_since(t1);
     if (options.keep_arena) result.arena = std::move(arena);
     return true;
 }
@@ -107,7 +133,8 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const Resour
     ao.prune_lost_states = options.prune_lost_states && (verdict_only || lost_replies_omissible);
     if (options.stop_at_forced_deadlock && verdict_only) ao.stop_at_forced_deadlock = init;
     const uint64_t max_states = budget.limits().max_states;
-    uint64_t cap = verdict_only && options.decide_on_part ? max_states : 0;
+    const bool on_part = verdict_only || (counterstrategy_only && options.counterstrategy_on_part);
+    uint64_t cap = on_part && options.decide_on_part ? max_states : 0;
     if (verdict_only && options.grow_from_states > 0) cap = std::min(options.grow_from_states, max_states);
     Arena arena;
     for (;;) {
@@ -164,23 +191,7 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const Resour
         result.strategy = build_strategy(arena, fp, init, &budget);
     }
     if (options.diagnose) result.diagnosis = diagnose(spec, arena, init, result.realizable, &budget, &fp.safe);
-    if (!result.realizable && options.counterstrategy) {
-        if (options.progress) options.progress(Progress{"counterstrategy", arena.num_states(), arena.num_edges(), 0});
-        const auto counterstrategy_on = [&](const Arena& a) {
-            const EnvFixpoint efp = solve_env_fixpoint(a, true, &budget);
-            budget.hold(uint64_t{a.num_states()} * 4 * (2 + a.sys_goals.size() * a.env_goals.size()));
-            return build_counterstrategy(a, efp, init, &budget);
-        };
-        if (options.counterstrategy_for_failure && result.diagnosis) {
-            budget.hold(arena.bytes());  // the copy with fewer goals
-            const Arena failed = arena_of_failure(arena, *result.diagnosis);
-            result.counterstrategy = counterstrategy_on(failed);
-        } else {
-            result.counterstrategy = counterstrategy_on(arena);
-        }
-        result.counterstrategy->omits_lost_replies = arena.pruned;
-        result.counterstrategy->dropped_vars = arena.dropped_vars;
-    }
+    if (!result.realizable && options.counterstrategy) add_counterstrategy(arena, init, options, budget, result);
     result.stats.extraction_seconds = seconds_since(t0);
     if (options.keep_arena) result.arena = std::move(arena);
     return result;

@@ -57,6 +57,9 @@ struct SolveOptions {
     // game on the part built (partial_game.h) before giving up; so within a nested budget's
     // cap of states.
     bool decide_on_part = true;
+    // Likewise with counterstrategy (and no strategy or exact counts): the counterstrategy is
+    // then the part's, among the states expanded (SolveResult::arena a part with keep_arena).
+    bool counterstrategy_on_part = false;
     // Verdict only: build the arena to at most this many states first and, while the part
     // built does not decide the game, again to four times as many, up to max_states (0:
     // the whole arena at once). Where no part decides, the earlier builds cost a third to 1.3

@@ -428,6 +428,57 @@ TEST(MinimalCores, OracleCorpusCoresAreMinimalForTheReferenceSolver) {
     EXPECT_GT(explained, 300U);
 }
 
+// At a --max-states below the reachable states, explain decides on the part built and
+// explains from the part's counterstrategy (it stays among the states expanded): every core
+// it gives is unrealizable for the reference solver, and minimal when it says so. The
+// realizability checks share the limit, so some give up (their lines kept).
+TEST(MinimalCores, ExplanationsFromAPartOfTheArenaAreCoresForTheReferenceSolver) {
+    GR1X_REQUIRE_SHARED();
+    size_t on_part = 0;
+    size_t minimal = 0;
+    for (int k = 0; k < 300; ++k) {
+        char name[32];
+        std::snprintf(name, sizeof name, "random_%04d.structuredslugs", k);
+        const Gr1Spec base = load_spec(test::shared_path(std::string("oracle/random/") + name));
+        for (const InitSemantics init : {InitSemantics::All, InitSemantics::EnvAllSysExists}) {
+            Gr1Spec spec = base;
+            spec.init = init;
+            const auto groups = guarantee_groups(spec, init);
+            const test::ReferenceResult ref = test::reference_solve(spec);
+            if (groups.empty() || ref.realizable(init) || ref.counts.reachable < 4) continue;
+            const uint64_t r = ref.counts.reachable;
+            for (const uint64_t cap : {r / 2, r * 3 / 4, r - 1}) {
+                ExplainOptions o;
+                o.solve.max_states = cap;
+                Explanation e;
+                try {
+                    e = explain(spec, o);
+                } catch (const ResourceLimit&) {
+                    continue;  // the part did not decide
+                }
+                const std::string what = std::string(name) + " " + std::string(init_semantics_name(init)) +
+                                         " at " + std::to_string(cap) + " states, " + e.method;
+                ASSERT_FALSE(e.result.realizable) << what;
+                if (!e.result.stats.decided_on_part || !e.explained || !e.verified) continue;
+                ++on_part;
+                std::vector<bool> keep = groups_of(groups, e.core);
+                EXPECT_FALSE(reference_realizable(spec, groups, keep)) << what;
+                if (!e.core_minimal) continue;
+                ++minimal;
+                for (size_t g = 0; g < keep.size(); ++g) {
+                    if (!keep[g]) continue;
+                    keep[g] = false;
+                    EXPECT_TRUE(reference_realizable(spec, groups, keep)) << what << ": group " << g << " not needed";
+                    keep[g] = true;
+                }
+            }
+        }
+    }
+    std::cout << on_part << " explained on a part of the arena, " << minimal << " of them shown minimal\n";
+    EXPECT_GT(on_part, 30U);
+    EXPECT_GT(minimal, 25U);
+}
+
 // Explanations from a counterstrategy without the replies into lost states (the default
 // when the spec has current-state guarantees: Counterstrategy::omits_lost_replies): the SAT
 // core is found and verified without falling back, and the minimal core passes both checks
