@@ -111,11 +111,7 @@ Command add_check(CLI::App& app) {
                   "stop building the game as soon as the environment can force a deadlock from the start "
                   "on the part built (decides such specs early; costs up to about 1.6x on others)");
     auto grow = std::make_shared<uint64_t>(0);
-    cmd->add_option("--grow-from", *grow,
-                    "build the game to this many states first and, while the part built decides nothing, to "
-                    "four times as many, up to --max-states (decides early the specs that a part of the game "
-                    "decides; on the others the earlier builds cost a third to 1.3 times the last)")
-        ->type_name("UINT:COUNT");
+    add_grow_option(*cmd, *grow);
     return {cmd, [o, exact, stop, grow] { return run_check(*o, *exact, *stop, *grow); }};
 }
 

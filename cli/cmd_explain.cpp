@@ -27,6 +27,7 @@ struct ExplainCli {
     std::string dump_cnf;
     std::string html;
     uint32_t fixes = 3;
+    uint64_t grow_from = 0;
 };
 
 // The --stats table of explain: the solve, the explanation (whatever was not the solve's
@@ -64,6 +65,7 @@ Command add_explain(CLI::App& app) {
     auto o = std::make_shared<ExplainCli>();
     add_common_options(*cmd, o->common);
     add_stats_option(*cmd, o->common);
+    add_grow_option(*cmd, o->grow_from);
     cmd->add_option("--unroll", o->unroll,
                     "how the core is found: closure (one step over the counterstrategy, the default), or a livelock "
                     "unrolling deepened until verified: reactive (follows the counterstrategy) or paper")
@@ -102,6 +104,7 @@ Command add_explain(CLI::App& app) {
                 eo.coarse = o->coarse;
                 eo.dump_cnf_dir = o->dump_cnf;
                 eo.every_variable = !o->html.empty();  // the report draws every value
+                eo.grow_from_states = o->grow_from;
                 // One account for the explanation, its repair suggestions and its reports.
                 ResourceBudget budget(limits_of(eo.solve));
                 const Explanation e = explain(spec, eo, &budget);

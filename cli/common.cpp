@@ -187,6 +187,14 @@ void add_stats_option(CLI::App& cmd, CommonOptions& o) {
                  "times, the states, edges and fixpoint iterations, and the peak memory, on stderr");
 }
 
+void add_grow_option(CLI::App& cmd, uint64_t& states) {
+    cmd.add_option("--grow-from", states,
+                   "build the game to this many states first and, while the part built decides nothing, to four "
+                   "times as many, up to --max-states (decides early the specs that a part of the game decides; on "
+                   "the others the earlier builds cost a third to 1.3 times the last)")
+        ->type_name("UINT:COUNT");
+}
+
 uint64_t peak_rss_kb() {
     rusage usage{};
     if (getrusage(RUSAGE_SELF, &usage) != 0) return 0;

@@ -81,6 +81,8 @@ RunStats run_stats(double parse_seconds, const SolveStats& solve, std::string ex
                    const ResourceBudget& budget);
 // Adds --stats to `cmd`.
 void add_stats_option(CLI::App& cmd, CommonOptions& o);
+// --grow-from N (SolveOptions::grow_from_states), for check and explain.
+void add_grow_option(CLI::App& cmd, uint64_t& states);
 // The peak resident set size of this process so far, in KiB.
 uint64_t peak_rss_kb();
 // Seconds elapsed since `start` on the steady clock.

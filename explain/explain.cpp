@@ -244,6 +244,7 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
     // At --max-states, a part of the arena where the environment wins still gives its
     // counterstrategy (it stays among the states expanded).
     so.counterstrategy_on_part = true;
+    so.grow_from_states = options.grow_from_states;
     e.result = solve_for_explanation(spec, so, &budget);
     std::optional<Arena> arena = std::move(e.result.arena);
     e.result.arena.reset();
@@ -253,6 +254,7 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
     // One memo for every realizability question below: later searches reuse earlier answers.
     SolveOptions oo = oracle_options(options.solve);
     oo.init = init;
+    oo.grow_from_states = options.grow_from_states;
     RealizabilityOracle oracle(spec, guarantee_groups(spec, init), oo, &budget);
     oracle.set_check_cap(check_cap(e, oracle.groups().size()));
     const std::vector<bool> all(oracle.groups().size(), true);

@@ -34,6 +34,9 @@ struct ExplainOptions {
     // value no formula reads (Counterstrategy::dropped_vars), as check does, and the
     // witnesses leave them out.
     bool every_variable = false;
+    // The solve of the spec and those of the realizability checks grow their arenas from
+    // this many states (SolveOptions::grow_from_states).
+    uint64_t grow_from_states = 0;
 };
 
 // The guarantees an explanation names: system safety conjuncts, initial conditions and

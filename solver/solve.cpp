@@ -135,7 +135,7 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const Resour
     const uint64_t max_states = budget.limits().max_states;
     const bool on_part = verdict_only || (counterstrategy_only && options.counterstrategy_on_part);
     uint64_t cap = on_part && options.decide_on_part ? max_states : 0;
-    if (verdict_only && options.grow_from_states > 0) cap = std::min(options.grow_from_states, max_states);
+    if (on_part && options.grow_from_states > 0) cap = std::min(options.grow_from_states, max_states);
     Arena arena;
     for (;;) {
         ao.stop_at_states = cap;

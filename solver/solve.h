@@ -60,8 +60,9 @@ struct SolveOptions {
     // Likewise with counterstrategy (and no strategy or exact counts): the counterstrategy is
     // then the part's, among the states expanded (SolveResult::arena a part with keep_arena).
     bool counterstrategy_on_part = false;
-    // Verdict only: build the arena to at most this many states first and, while the part
-    // built does not decide the game, again to four times as many, up to max_states (0:
+    // Verdict only (or counterstrategy_on_part): build the arena to at most this many states
+    // first and, while the part built does not decide the game, again to four times as
+    // many, up to max_states (0:
     // the whole arena at once). Where no part decides, the earlier builds cost a third to 1.3
     // times the last.
     uint64_t grow_from_states = 0;

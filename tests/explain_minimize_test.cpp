@@ -428,10 +428,11 @@ TEST(MinimalCores, OracleCorpusCoresAreMinimalForTheReferenceSolver) {
     EXPECT_GT(explained, 300U);
 }
 
-// At a --max-states below the reachable states, explain decides on the part built and
-// explains from the part's counterstrategy (it stays among the states expanded): every core
-// it gives is unrealizable for the reference solver, and minimal when it says so. The
-// realizability checks share the limit, so some give up (their lines kept).
+// At a --max-states below the reachable states, or growing its arenas from one state,
+// explain decides on the part built and explains from the part's counterstrategy (it stays
+// among the states expanded): every core it gives is unrealizable for the reference
+// solver, and minimal when it says so. The realizability checks share the limit, so some
+// give up (their lines kept); growing without a limit, none does.
 TEST(MinimalCores, ExplanationsFromAPartOfTheArenaAreCoresForTheReferenceSolver) {
     GR1X_REQUIRE_SHARED();
     size_t on_part = 0;
@@ -447,9 +448,11 @@ TEST(MinimalCores, ExplanationsFromAPartOfTheArenaAreCoresForTheReferenceSolver)
             const test::ReferenceResult ref = test::reference_solve(spec);
             if (groups.empty() || ref.realizable(init) || ref.counts.reachable < 4) continue;
             const uint64_t r = ref.counts.reachable;
-            for (const uint64_t cap : {r / 2, r * 3 / 4, r - 1}) {
+            // Three state limits, and growing from 1 state (4, 16, ...) without a limit.
+            for (const uint64_t cap : {r / 2, r * 3 / 4, r - 1, uint64_t{0}}) {
                 ExplainOptions o;
-                o.solve.max_states = cap;
+                if (cap > 0) o.solve.max_states = cap;
+                o.grow_from_states = cap > 0 ? 0 : 1;
                 Explanation e;
                 try {
                     e = explain(spec, o);
@@ -459,6 +462,7 @@ TEST(MinimalCores, ExplanationsFromAPartOfTheArenaAreCoresForTheReferenceSolver)
                 const std::string what = std::string(name) + " " + std::string(init_semantics_name(init)) +
                                          " at " + std::to_string(cap) + " states, " + e.method;
                 ASSERT_FALSE(e.result.realizable) << what;
+                EXPECT_TRUE(cap > 0 || (e.explained && e.core_minimal)) << what << ": growing has no limit";
                 if (!e.result.stats.decided_on_part || !e.explained || !e.verified) continue;
                 ++on_part;
                 std::vector<bool> keep = groups_of(groups, e.core);
