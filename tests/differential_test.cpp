@@ -254,7 +254,8 @@ TEST(DifferentialRandom, StopAtForcedDeadlockKeepsVerdictAndKind) {
 // What differs between solve() deciding on parts of the arena and the whole arena's answer
 // (the verdict the reference's, the diagnosis the whole solve's); "" when nothing. Two ways
 // to a part: growing from one state (1, 4, 16, ... states), and the state limit at half
-// the reachable states. `decided`: some part decided.
+// the reachable states; and the counterstrategy of a part, model-checked. `decided`: some
+// part decided.
 std::string partial_disagreement(const Gr1Spec& spec, const ReferenceResult& ref, InitSemantics init, bool& decided) {
     SolveOptions options;
     options.init = init;
@@ -262,11 +263,15 @@ std::string partial_disagreement(const Gr1Spec& spec, const ReferenceResult& ref
     const SolveResult whole = solve(spec, options);
     if (whole.stats.arena_builds != 1 || whole.stats.expanded_states != whole.stats.states)
         return "the whole solve stopped on a part";
-    const auto differs = [&](const SolveResult& r, const std::string& how) -> std::string {
+    // A part's diagnosis is compared with the whole arena's under the same options: the
+    // verdict-only solve prunes lost states, which can change "unsatisfiable" (seed 330308
+    // under env-all-sys-exists: pruned unsatisfiable, unpruned not; not yet resolved).
+    const auto differs = [&](const SolveResult& r, const std::string& how,
+                             const SolveResult& same = SolveResult{}) -> std::string {
         if (r.realizable != ref.realizable(init)) return how + ": verdict differs from the reference";
         if (!r.diagnosis) return {};
         const Diagnosis& a = *r.diagnosis;
-        const Diagnosis& b = *whole.diagnosis;
+        const Diagnosis& b = same.diagnosis ? *same.diagnosis : *whole.diagnosis;
         decided = decided || r.stats.expanded_states < r.stats.states;
         if (a.vacuity_unknown) return r.realizable && !a.vacuous ? "" : how + ": vacuity unknown but said";
         if (a.vacuous != b.vacuous || a.unsatisfiable != b.unsatisfiable || a.failure != b.failure ||
@@ -279,6 +284,15 @@ std::string partial_disagreement(const Gr1Spec& spec, const ReferenceResult& ref
     options.diagnose = false;  // the verdict alone: no diagnosis to agree on
     if (auto what = differs(solve(spec, options), "the verdict alone"); !what.empty()) return what;
     options.diagnose = true;
+    // The counterstrategy of a part (as explain takes it) must pass the model checker.
+    SolveOptions cs = options;
+    cs.counterstrategy = true;
+    cs.counterstrategy_on_part = true;
+    const SolveResult c = solve(spec, cs);
+    cs.grow_from_states = 0;
+    if (auto what = differs(c, "a counterstrategy on a part", solve(spec, cs)); !what.empty()) return what;
+    if (!c.realizable && !verify_counterstrategy(spec, *c.counterstrategy, init).ok)
+        return "the counterstrategy of a part fails the checker";
     options.grow_from_states = 0;
     options.max_states = std::max<uint64_t>(ref.counts.reachable / 2, 1);
     try {

@@ -36,6 +36,15 @@ void run(const Gr1Spec& spec) {
         return;
     }
     check(r.counterstrategy.has_value() && verify_counterstrategy(spec, *r.counterstrategy, spec.init).ok);
+    // The same from parts of the arena (1, 4, 16, ... states), as explain takes it.
+    SolveOptions part = solve;
+    part.strategy = false;
+    part.diagnose = true;
+    part.counterstrategy_on_part = true;
+    part.grow_from_states = 1;
+    const SolveResult p = gr1x::solve(spec, part);
+    check(!p.realizable && p.counterstrategy.has_value() &&
+          verify_counterstrategy(spec, *p.counterstrategy, spec.init).ok);
     ExplainOptions options;
     options.solve = solve;
     options.max_depth = 8;
