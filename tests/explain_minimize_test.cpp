@@ -325,6 +325,36 @@ bool reference_realizable(const Gr1Spec& spec, const std::vector<GuaranteeRef>& 
     return test::reference_solve(restrict_guarantees(spec, groups, keep)).realizable(spec.init);
 }
 
+// `keep` is unrealizable for the reference solver and, when `minimal`, needs every member.
+void expect_core_for_reference(const Gr1Spec& spec, const std::vector<GuaranteeRef>& groups, std::vector<bool> keep,
+                               bool minimal, const std::string& what) {
+    EXPECT_FALSE(reference_realizable(spec, groups, keep)) << what;
+    for (size_t g = 0; g < keep.size() && minimal; ++g) {
+        if (!keep[g]) continue;
+        keep[g] = false;
+        EXPECT_TRUE(reference_realizable(spec, groups, keep)) << what << ": group " << g << " not needed";
+        keep[g] = true;
+    }
+}
+
+// fn(name, spec, groups) for each spec of the shared oracle corpus under both semantics
+// (spec.init set) that has guarantee groups and that the reference solver finds unrealizable.
+template <class Fn>
+void for_each_unrealizable_oracle_spec(Fn&& fn) {
+    for (int k = 0; k < 300; ++k) {
+        char name[32];
+        std::snprintf(name, sizeof name, "random_%04d.structuredslugs", k);
+        const Gr1Spec base = load_spec(test::shared_path(std::string("oracle/random/") + name));
+        for (const InitSemantics init : {InitSemantics::All, InitSemantics::EnvAllSysExists}) {
+            Gr1Spec spec = base;
+            spec.init = init;
+            const auto groups = guarantee_groups(spec, init);
+            if (!groups.empty() && !test::reference_solve(spec).realizable(init))
+                fn(std::string(name) + " " + std::string(init_semantics_name(init)), spec, groups);
+        }
+    }
+}
+
 // Under both semantics, the reported core with the context it names (every initial line
 // under `all`, the core's own under env-all-sys-exists) is unrealizable for the brute-force
 // reference solver, and removing any one of its lines, initial lines included under
@@ -392,39 +422,20 @@ TEST(MinimalCores, ReportedCoresStayMinimalOnManyRandomSpecs) {
 TEST(MinimalCores, OracleCorpusCoresAreMinimalForTheReferenceSolver) {
     GR1X_REQUIRE_SHARED();
     size_t explained = 0;
-    const auto minimal = [](const Gr1Spec& spec, const std::vector<GuaranteeRef>& groups, std::vector<bool> keep,
-                            const std::string& what) {
-        EXPECT_FALSE(reference_realizable(spec, groups, keep)) << what;
-        for (size_t g = 0; g < keep.size(); ++g) {
-            if (!keep[g]) continue;
-            keep[g] = false;
-            EXPECT_TRUE(reference_realizable(spec, groups, keep)) << what << ": group " << g << " not needed";
-            keep[g] = true;
-        }
-    };
-    for (int k = 0; k < 300; ++k) {
-        char name[32];
-        std::snprintf(name, sizeof name, "random_%04d.structuredslugs", k);
-        const Gr1Spec base = load_spec(test::shared_path(std::string("oracle/random/") + name));
-        for (const InitSemantics init : {InitSemantics::All, InitSemantics::EnvAllSysExists}) {
-            Gr1Spec spec = base;
-            spec.init = init;
-            const auto groups = guarantee_groups(spec, init);
-            if (groups.empty() || test::reference_solve(spec).realizable(init)) continue;
-            ExplainOptions o;
-            o.minimize = true;
-            const Explanation e = explain(spec, o);
-            ASSERT_TRUE(e.explained) << name;
-            ++explained;
-            const std::string what = std::string(name) + " " + std::string(init_semantics_name(init)) + " " + e.method;
-            minimal(spec, groups, groups_of(groups, e.core), what + " (core)");
-            ASSERT_TRUE(e.minimal.has_value()) << what;
-            std::vector<bool> keep(groups.size(), false);
-            for (size_t g = 0; g < groups.size(); ++g)
-                keep[g] = std::find(e.minimal->core.begin(), e.minimal->core.end(), groups[g]) != e.minimal->core.end();
-            minimal(spec, groups, keep, what + " (minimal core)");
-        }
-    }
+    for_each_unrealizable_oracle_spec([&](const std::string& name, const Gr1Spec& spec, const auto& groups) {
+        ExplainOptions o;
+        o.minimize = true;
+        const Explanation e = explain(spec, o);
+        ASSERT_TRUE(e.explained) << name;
+        ++explained;
+        const std::string what = name + " " + e.method;
+        expect_core_for_reference(spec, groups, groups_of(groups, e.core), true, what + " (core)");
+        ASSERT_TRUE(e.minimal.has_value()) << what;
+        std::vector<bool> keep(groups.size(), false);
+        for (size_t g = 0; g < groups.size(); ++g)
+            keep[g] = std::find(e.minimal->core.begin(), e.minimal->core.end(), groups[g]) != e.minimal->core.end();
+        expect_core_for_reference(spec, groups, keep, true, what + " (minimal core)");
+    });
     EXPECT_GT(explained, 300U);
 }
 
@@ -437,47 +448,29 @@ TEST(MinimalCores, ExplanationsFromAPartOfTheArenaAreCoresForTheReferenceSolver)
     GR1X_REQUIRE_SHARED();
     size_t on_part = 0;
     size_t minimal = 0;
-    for (int k = 0; k < 300; ++k) {
-        char name[32];
-        std::snprintf(name, sizeof name, "random_%04d.structuredslugs", k);
-        const Gr1Spec base = load_spec(test::shared_path(std::string("oracle/random/") + name));
-        for (const InitSemantics init : {InitSemantics::All, InitSemantics::EnvAllSysExists}) {
-            Gr1Spec spec = base;
-            spec.init = init;
-            const auto groups = guarantee_groups(spec, init);
-            const test::ReferenceResult ref = test::reference_solve(spec);
-            if (groups.empty() || ref.realizable(init) || ref.counts.reachable < 4) continue;
-            const uint64_t r = ref.counts.reachable;
-            // Three state limits, and growing from 1 state (4, 16, ...) without a limit.
-            for (const uint64_t cap : {r / 2, r * 3 / 4, r - 1, uint64_t{0}}) {
-                ExplainOptions o;
-                if (cap > 0) o.solve.max_states = cap;
-                o.grow_from_states = cap > 0 ? 0 : 1;
-                Explanation e;
-                try {
-                    e = explain(spec, o);
-                } catch (const ResourceLimit&) {
-                    continue;  // the part did not decide
-                }
-                const std::string what = std::string(name) + " " + std::string(init_semantics_name(init)) +
-                                         " at " + std::to_string(cap) + " states, " + e.method;
-                ASSERT_FALSE(e.result.realizable) << what;
-                EXPECT_TRUE(cap > 0 || (e.explained && e.core_minimal)) << what << ": growing has no limit";
-                if (!e.result.stats.decided_on_part || !e.explained || !e.verified) continue;
-                ++on_part;
-                std::vector<bool> keep = groups_of(groups, e.core);
-                EXPECT_FALSE(reference_realizable(spec, groups, keep)) << what;
-                if (!e.core_minimal) continue;
-                ++minimal;
-                for (size_t g = 0; g < keep.size(); ++g) {
-                    if (!keep[g]) continue;
-                    keep[g] = false;
-                    EXPECT_TRUE(reference_realizable(spec, groups, keep)) << what << ": group " << g << " not needed";
-                    keep[g] = true;
-                }
+    for_each_unrealizable_oracle_spec([&](const std::string& name, const Gr1Spec& spec, const auto& groups) {
+        const uint64_t r = test::reference_solve(spec).counts.reachable;
+        if (r < 4) return;
+        // Three state limits, and growing from 1 state (4, 16, ...) without a limit.
+        for (const uint64_t cap : {r / 2, r * 3 / 4, r - 1, uint64_t{0}}) {
+            ExplainOptions o;
+            if (cap > 0) o.solve.max_states = cap;
+            o.grow_from_states = cap > 0 ? 0 : 1;
+            Explanation e;
+            try {
+                e = explain(spec, o);
+            } catch (const ResourceLimit&) {
+                continue;  // the part did not decide
             }
+            const std::string what = name + " at " + std::to_string(cap) + " states, " + e.method;
+            ASSERT_FALSE(e.result.realizable) << what;
+            EXPECT_TRUE(cap > 0 || (e.explained && e.core_minimal)) << what << ": growing has no limit";
+            if (!e.result.stats.decided_on_part || !e.explained || !e.verified) continue;
+            ++on_part;
+            minimal += e.core_minimal ? 1 : 0;
+            expect_core_for_reference(spec, groups, groups_of(groups, e.core), e.core_minimal, what);
         }
-    }
+    });
     std::cout << on_part << " explained on a part of the arena, " << minimal << " of them shown minimal\n";
     EXPECT_GT(on_part, 30U);
     EXPECT_GT(minimal, 25U);
