@@ -29,7 +29,7 @@ struct PartialVerdict {
 
 // The verdict on `a` (a part: !a.complete(), unexpanded states without moves) when the
 // part decides the game, with the diagnosis when `diagnose` and the part decides that too;
-// nullopt otherwise. `a` is the same when it returns.
+// nullopt otherwise. `a` is the same when it returns (not when a limit of `budget` throws).
 std::optional<PartialVerdict> decide_on_part(const Gr1Spec& spec, Arena& a, InitSemantics init, bool diagnose,
                                              const ResourceBudget& budget);
 
