@@ -51,10 +51,6 @@ void note_undecided(const MinimalCore& m, Explanation& e) {
                       "the core is unrealizable but may not be minimal");
 }
 
-// A note when the verified core names no guarantee of the user's: the assumptions with the
-// fixed parts alone are unrealizable (in Spectra, often a monitor or counter that cannot
-// follow the environment). The generated constraints named are those of the deadlocks that
-// they alone forbid, or else those the SAT core used; at most kNamedSources.
 // The safety conjuncts of the deadlocks whose moves only generated constraints forbid.
 std::vector<uint32_t> generated_only_safety(const Gr1Spec& spec, const Explanation& e) {
     std::vector<uint32_t> used;
@@ -67,6 +63,10 @@ std::vector<uint32_t> generated_only_safety(const Gr1Spec& spec, const Explanati
     return used;
 }
 
+// A note when the verified core names no guarantee of the user's: the assumptions with the
+// fixed parts alone are unrealizable (in Spectra, often a monitor or counter that cannot
+// follow the environment). The generated constraints named are those of the deadlocks that
+// they alone forbid, or else those the SAT core used; at most kNamedSources.
 void note_empty_core(const Gr1Spec& spec, Explanation& e) {
     constexpr size_t kNamedSources = 4;
     if (!e.verified || core_size(e.core) > 0) return;

@@ -1,7 +1,5 @@
 #include "solver/partial_game.h"
 
-#include <string>
-
 #include "spec/invariant.h"
 
 namespace gr1x {

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "spec/load.h"
 #include "tests/support/paths.h"
@@ -75,15 +76,21 @@ TEST(SpectraReports, MinimalCoreIsNamedByGarAndCheckedByTheReference) {
     }
 }
 
+// `explain --json --fixes 0` of an unrealizable file; throws (failing the test) when the
+// exit code is not 20.
+nlohmann::json unrealizable_explanation(const std::string& f) {
+    const auto r = test::run_command(gr1x("explain --json --fixes 0 " + quoted(f)), false);
+    if (r.exit_code != 20) throw std::runtime_error("exit " + std::to_string(r.exit_code) + ": " + r.output);
+    return nlohmann::json::parse(r.output);
+}
+
 // A monitor that cannot follow the environment: the verified core names no gar (the
 // reference solver agrees: without every user guarantee the spec stays unrealizable, and
 // without the monitor's clauses it is realizable), and the note and the witness name the
 // monitor.
 TEST(SpectraReports, AnEmptyCoreNamesTheMonitorThatCannotFollow) {
     const std::string f = test::source_path("tests/data/spectra/monitor_conflict.spectra");
-    const auto r = test::run_command(gr1x("explain --json --fixes 0 " + quoted(f)), false);
-    ASSERT_EQ(r.exit_code, 20) << r.output;
-    const auto j = nlohmann::json::parse(r.output);
+    const auto j = unrealizable_explanation(f);
     EXPECT_TRUE(j["core"]["verified"].get<bool>());
     EXPECT_TRUE(j["core"]["sentences"].empty()) << j["core"]["sentences"].dump();
     const std::string notes = j["core"]["notes"].dump();
@@ -114,9 +121,7 @@ std::set<std::string> core_names(const nlohmann::json& core) {
 // deletion finds the minimal core as before.
 TEST(SpectraReports, AMonitorsDeadlockTriesTheEmptyCoreFirst) {
     const std::string alone = test::source_path("tests/data/spectra/monitor_or_guarantees.spectra");
-    const auto r = test::run_command(gr1x("explain --json --fixes 0 " + quoted(alone)), false);
-    ASSERT_EQ(r.exit_code, 20) << r.output;
-    const auto j = nlohmann::json::parse(r.output);
+    const auto j = unrealizable_explanation(alone);
     EXPECT_TRUE(j["core"]["verified"].get<bool>());
     EXPECT_TRUE(j["core"]["minimal"].get<bool>());
     EXPECT_TRUE(j["core"]["sentences"].empty()) << j["core"]["sentences"].dump();
@@ -124,9 +129,7 @@ TEST(SpectraReports, AMonitorsDeadlockTriesTheEmptyCoreFirst) {
         << j["core"]["notes"].dump();
     EXPECT_FALSE(realizable_with(alone, {}));
     const std::string both = test::source_path("tests/data/spectra/monitor_and_guarantees.spectra");
-    const auto r2 = test::run_command(gr1x("explain --json --fixes 0 " + quoted(both)), false);
-    ASSERT_EQ(r2.exit_code, 20) << r2.output;
-    const auto j2 = nlohmann::json::parse(r2.output);
+    const auto j2 = unrealizable_explanation(both);
     const std::set<std::string> names = core_names(j2["core"]);
     EXPECT_TRUE(j2["core"]["minimal"].get<bool>());
     EXPECT_FALSE(names.empty());
