@@ -192,7 +192,8 @@ void add_grow_option(CLI::App& cmd, uint64_t& states) {
                    "build the game to this many states first and, while the part built decides nothing, to four "
                    "times as many, up to --max-states (decides early the specs that a part of the game decides; on "
                    "the others the earlier builds cost a third to 1.3 times the last)")
-        ->type_name("UINT:COUNT");
+        ->type_name("UINT:COUNT")
+        ->check(CLI::Validator(check_whole_number, "COUNT"));
 }
 
 uint64_t peak_rss_kb() {

@@ -275,6 +275,9 @@ TEST(Cli, APartOfTheGameDecidesOrTheLimitSaysItDoesNot) {
     const auto stopped = gr1x("check -q --max-states 50 " + reach);
     EXPECT_EQ(stopped.exit_code, 3) << stopped.output;
     EXPECT_NE(stopped.output.find("the part built does not decide the game"), std::string::npos) << stopped.output;
+    const auto bad = gr1x("check -q --grow-from 1e3 " + stay);  // a usage error, as for --max-states
+    EXPECT_EQ(bad.exit_code, 1) << bad.output;
+    EXPECT_NE(bad.output.find("expected a whole number (0 to 2^64 - 1), got '1e3'"), std::string::npos) << bad.output;
 }
 
 TEST(Cli, BadInputNamesFileAndLineWithExitCode2) {
