@@ -322,12 +322,16 @@ private:
                 if (watch_ && watch_->watching()) watch_->add_move();
                 a_.move_input.push_back(intern_input(next));
                 a_.edge_begin.push_back(static_cast<uint32_t>(a_.edge_target.size()));
-                if (!lost_.won.empty() && won_moves_.solve(slots)) {
-                    won_moves_.first(slots);  // a reply into a won state: no other is needed
+                // One reply into a won state stands for the others; the replies into kept
+                // states stay, for the paths both players take together (diagnosis.h).
+                const bool won = !lost_.won.empty() && won_moves_.solve(slots);
+                if (won) {
+                    won_moves_.first(slots);
                     add_edge(intern_state(next));
-                } else if (sys_moves_.solve(slots)) {
+                }
+                if (sys_moves_.solve(slots)) {
                     add_edges(slots, next);
-                } else {
+                } else if (!won) {
                     some_move_without_reply_ = true;
                 }
                 tick();

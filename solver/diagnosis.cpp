@@ -221,7 +221,8 @@ void diagnose_failure(const Gr1Spec& spec, const Arena& a, InitSemantics init, D
     const std::optional<bool> satisfiable = cooperatively_satisfiable(a, init);
     GR1X_ASSERT(satisfiable.has_value());  // solve() builds the whole arena otherwise
     d.unsatisfiable = !*satisfiable;
-    for (uint32_t j = 0; j < spec.part(Part::SysGoals).size() && a.complete(); ++j)
+    // A pruned arena leaves out moves into lost and won states, on which a goal may hold.
+    for (uint32_t j = 0; j < spec.part(Part::SysGoals).size() && a.complete() && !a.pruned; ++j)
         if (a.sys_goals[j].none()) d.unreachable_goals.push_back(j);
     if (d.failure == Failure::Livelock) {
         GoalSets g = goals_of(a);

@@ -24,7 +24,7 @@ struct Diagnosis {
     bool unsatisfiable = false;    // the robot fails whatever the environment does
     Failure failure = Failure::None;
     std::optional<uint32_t> culprit_goal;     // index in SysGoals: the first goal whose addition fails
-    std::vector<uint32_t> unreachable_goals;  // system goals that hold on no reachable move (whole arenas only)
+    std::vector<uint32_t> unreachable_goals;  // system goals that hold on no reachable move (whole unpruned arenas only)
     std::vector<std::string> findings;        // LTLMoP's analysis messages
     std::string summary;                      // one or two sentences a robotics student understands
 };

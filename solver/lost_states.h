@@ -6,10 +6,11 @@
 // some move from every valuation (checked by enumerating the current values they read), the
 // environment has no move exactly where its current-state conjuncts E fail. Then, whatever the
 // goals, a state with !E is won by the system and one with E & !c is lost: the arena needs only
-// the states with E & C in full. A move with a reply into a won state needs no other reply; a
-// reply into a lost state can be left out; of the initial states of one input, one won and one
+// the states with E & C in full. Of a move's replies into won states one stands for the others;
+// a reply into a lost state can be left out; of the initial states of one input, one won and one
 // lost state stand for all the others. None of this changes the winner of the game or of any
-// game on the same arena with other goals (what the diagnosis solves).
+// game on the same arena with other goals (what the diagnosis solves), nor the infinite paths
+// (what its cooperative analyses read): every state left out is a dead end.
 #pragma once
 
 #include <cstdint>

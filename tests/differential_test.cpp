@@ -150,6 +150,7 @@ std::string pruning_disagreement(const Gr1Spec& spec, const ReferenceResult& ref
     if (a.vacuous != b.vacuous || a.unsatisfiable != b.unsatisfiable || a.failure != b.failure ||
         a.culprit_goal != b.culprit_goal || a.summary != b.summary || a.findings != b.findings)
         return "diagnosis differs: " + a.summary + " / " + b.summary;
+    if (!a.unreachable_goals.empty() && a.unreachable_goals != b.unreachable_goals) return "unreachable goals differ";
     return {};
 }
 
@@ -184,6 +185,18 @@ void expect_agreement(uint64_t first_seed, Disagreement disagreement, size_t min
 // diagnosis (without the pruning's), on specs where it applies.
 TEST(DifferentialRandom, LostStatePruningKeepsVerdictAndDiagnosis) {
     expect_agreement(300'000, pruning_disagreement, 150);
+}
+
+// Seed 330308 with transition goals, under env-all-sys-exists: a move with a reply into a
+// state where the environment is stuck once kept that reply alone, which cut the paths
+// both players take together, and the pruned solve called the spec unsatisfiable.
+TEST(DifferentialRandom, PruningKeepsThePathsBothPlayersTakeTogether) {
+    RandomSpecOptions opt;
+    opt.transition_goals = true;
+    const Gr1Spec spec = random_spec(330'308, opt);
+    bool applied = false;
+    EXPECT_EQ(pruning_disagreement(spec, reference_solve(spec), InitSemantics::EnvAllSysExists, applied), "");
+    EXPECT_TRUE(applied);
 }
 
 // The spec with a variable of a hundred million values held at 0 by its owner (env for odd
@@ -263,9 +276,7 @@ std::string partial_disagreement(const Gr1Spec& spec, const ReferenceResult& ref
     const SolveResult whole = solve(spec, options);
     if (whole.stats.arena_builds != 1 || whole.stats.expanded_states != whole.stats.states)
         return "the whole solve stopped on a part";
-    // A part's diagnosis is compared with the whole arena's under the same options: the
-    // verdict-only solve prunes lost states, which can change "unsatisfiable" (seed 330308
-    // under env-all-sys-exists: pruned unsatisfiable, unpruned not; not yet resolved).
+    // A part's diagnosis is compared with the whole arena's under the same options.
     const auto differs = [&](const SolveResult& r, const std::string& how,
                              const SolveResult& same = SolveResult{}) -> std::string {
         if (r.realizable != ref.realizable(init)) return how + ": verdict differs from the reference";
