@@ -41,6 +41,7 @@ nlohmann::json result_json(const Gr1Spec& spec, const SolveResult& r, const RunS
                   {"expanded_states", r.stats.expanded_states},
                   {"decided_on_part", r.stats.decided_on_part},
                   {"arena_builds", r.stats.arena_builds},
+                  {"decided_with_one_reply", r.stats.decided_with_one_reply},
                   {"env_moves", r.stats.env_moves},
                   {"edges", r.stats.edges},
                   {"arena_bytes", r.stats.arena_bytes},
@@ -67,16 +68,25 @@ void print_text(const Gr1Spec& spec, const SolveResult& r) {
     }
 }
 
-int run_check(const CommonOptions& o, bool exact, bool stop_at_deadlock, uint64_t grow_from) {
+// check's own options.
+struct CheckOptions {
+    bool exact = false;
+    bool stop_at_deadlock = false;
+    uint64_t grow_from = 0;
+    bool one_reply_first = false;
+};
+
+int run_check(const CommonOptions& o, const CheckOptions& c) {
     const auto start = std::chrono::steady_clock::now();
     const Gr1Spec spec = load(o);
     RunStats run;
     run.parse_seconds = seconds_since(start);
     SolveOptions so = solve_options(o);
     so.diagnose = true;
-    so.exact_counts = exact;
-    so.stop_at_forced_deadlock = stop_at_deadlock;
-    so.grow_from_states = grow_from;
+    so.exact_counts = c.exact;
+    so.stop_at_forced_deadlock = c.stop_at_deadlock;
+    so.grow_from_states = c.grow_from;
+    so.one_reply_first = c.one_reply_first;
     ResourceBudget budget(limits_of(so));
     const SolveResult r = solve(spec, so, budget);
     clear_progress(so);
@@ -100,19 +110,20 @@ Command add_check(CLI::App& app) {
         "Example: gr1x check examples/hallway/hallway_livelock.spec --stats\n"
         "Exit code 10 when realizable (also vacuously), 20 when unrealizable.");
     auto o = std::make_shared<CommonOptions>();
-    auto exact = std::make_shared<bool>(false);
+    auto c = std::make_shared<CheckOptions>();
     add_common_options(*cmd, *o);
     add_stats_option(*cmd, *o);
-    cmd->add_flag("--exact-counts", *exact,
+    cmd->add_flag("--exact-counts", c->exact,
                   "compute the whole winning region (no early exit) so that the counts equal slugs' "
                   "--analyzeInitialPositions --restrictToReachableStates");
-    auto stop = std::make_shared<bool>(false);
-    cmd->add_flag("--stop-at-deadlock", *stop,
+    cmd->add_flag("--stop-at-deadlock", c->stop_at_deadlock,
                   "stop building the game as soon as the environment can force a deadlock from the start "
                   "on the part built (decides such specs early; costs up to about 1.6x on others)");
-    auto grow = std::make_shared<uint64_t>(0);
-    add_grow_option(*cmd, *grow);
-    return {cmd, [o, exact, stop, grow] { return run_check(*o, *exact, *stop, *grow); }};
+    add_grow_option(*cmd, c->grow_from);
+    cmd->add_flag("--one-reply-first", c->one_reply_first,
+                  "first solve the game where the robot keeps one reply per move (a win there is a controller "
+                  "of the whole game; otherwise the usual solve follows)");
+    return {cmd, [o, c] { return run_check(*o, *c); }};
 }
 
 }  // namespace gr1x::cli

@@ -28,6 +28,7 @@ struct ExplainCli {
     std::string html;
     uint32_t fixes = 3;
     uint64_t grow_from = 0;
+    bool one_reply_first = true;
 };
 
 // The --stats table of explain: the solve, the explanation (whatever was not the solve's
@@ -46,7 +47,8 @@ RunStats explain_stats(const Explanation& e, double parse_seconds, double explai
            << " SAT calls, " << with_commas(x.clauses) << " clauses, the largest query " << with_commas(x.largest_query)
            << "), checks " << x.check_seconds << " s ("
            << e.verify_checks + (e.minimal ? e.minimal->realizability_checks : 0) << " realizability checks, "
-           << x.attraction_proofs << " of them by attraction, " << x.arena_builds << " arena builds)";
+           << x.attraction_proofs << " of them by attraction, " << x.one_reply_wins << " keeping one reply per move, "
+           << x.arena_builds << " arena builds)";
     st.explanation_detail = detail.str();
     if (fixes) {
         st.repair_seconds = fixes->seconds;
@@ -66,6 +68,9 @@ Command add_explain(CLI::App& app) {
     add_common_options(*cmd, o->common);
     add_stats_option(*cmd, o->common);
     add_grow_option(*cmd, o->grow_from);
+    cmd->add_flag("--one-reply-first,!--no-one-reply-first", o->one_reply_first,
+                  "each realizability check first solves the game where the robot keeps one reply per move, a win "
+                  "there deciding it (the default; --no-one-reply-first: the usual game only)");
     cmd->add_option("--unroll", o->unroll,
                     "how the core is found: closure (one step over the counterstrategy, the default), or a livelock "
                     "unrolling deepened until verified: reactive (follows the counterstrategy) or paper")
@@ -105,6 +110,7 @@ Command add_explain(CLI::App& app) {
                 eo.dump_cnf_dir = o->dump_cnf;
                 eo.every_variable = !o->html.empty();  // the report draws every value
                 eo.grow_from_states = o->grow_from;
+                eo.one_reply_first = o->one_reply_first;
                 // One account for the explanation, its repair suggestions and its reports.
                 ResourceBudget budget(limits_of(eo.solve));
                 const Explanation e = explain(spec, eo, &budget);

@@ -233,6 +233,11 @@ std::string arena_notes(const SolveStats& v) {
         out += " (decided on the part built: " + with_commas(v.expanded_states) +
                " states expanded, the others counted as won and as lost; " + std::to_string(v.arena_builds) +
                (v.arena_builds == 1 ? " build)" : " builds)");
+    else if (v.decided_with_one_reply)
+        out += " (decided where the robot keeps one reply per move" +
+               (v.expanded_states < v.states
+                    ? ": " + with_commas(v.expanded_states) + " states expanded, the others counted as lost)"
+                    : std::string(")"));
     else if (v.expanded_states < v.states)
         out += " (stopped at a forced deadlock after expanding " + with_commas(v.expanded_states) + " states)";
     return out;

@@ -255,6 +255,7 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
     SolveOptions oo = oracle_options(options.solve);
     oo.init = init;
     oo.grow_from_states = options.grow_from_states;
+    oo.one_reply_first = options.one_reply_first;
     RealizabilityOracle oracle(spec, guarantee_groups(spec, init), oo, &budget);
     oracle.set_check_cap(check_cap(e, oracle.groups().size()));
     const std::vector<bool> all(oracle.groups().size(), true);
@@ -309,6 +310,7 @@ Explanation explain(const Gr1Spec& spec, const ExplainOptions& options, Resource
     }
     e.stats.check_seconds += seconds_since(t0);
     e.stats.arena_builds = oracle.arena_builds();
+    e.stats.one_reply_wins = oracle.one_reply_wins();
     e.stats.attraction_proofs = oracle.attraction_proofs();
     e.stats.critical_answers = oracle.critical_answers();
     note_empty_core(spec, e);

@@ -37,6 +37,10 @@ struct ExplainOptions {
     // The solve of the spec and those of the realizability checks grow their arenas from
     // this many states (SolveOptions::grow_from_states).
     uint64_t grow_from_states = 0;
+    // The realizability checks first solve the game where the robot keeps one reply per
+    // move (SolveOptions::one_reply_first): where they are realizable that game often
+    // decides them at a fraction of the arena.
+    bool one_reply_first = true;
 };
 
 // The guarantees an explanation names: system safety conjuncts, initial conditions and
@@ -63,6 +67,7 @@ struct ExplainStats {
     uint64_t largest_query = 0;        // clauses of the largest one
     uint32_t arena_builds = 0;         // arenas the checks built (a labelled arena counts once)
     uint32_t attraction_proofs = 0;    // checks answered by attraction to a known winning region
+    uint32_t one_reply_wins = 0;       // checks decided keeping one reply per move (one_reply_first)
     uint32_t critical_guarantees = 0;  // groups proved critical on the spec's arena (no check needed)
     uint32_t critical_answers = 0;     // questions answered by them instead of a check
     double critical_seconds = 0;       // proving them

@@ -161,7 +161,9 @@ bool RealizabilityOracle::solve_directly(const std::vector<bool>& keep) {
     const Gr1Spec restricted = restrict_guarantees(spec_, groups_, keep);
     ResourceBudget budget = budget_ != nullptr ? *budget_ : ResourceBudget(limits_of(options_));
     if (capped_) budget = budget.within(check_cap_->states, check_cap_->bytes, true);
-    return solve(restricted, options_, budget).realizable;
+    const SolveResult r = solve(restricted, options_, budget);
+    one_reply_wins_ += r.stats.decided_with_one_reply ? 1 : 0;
+    return r.realizable;
 }
 
 void RealizabilityOracle::record(const std::vector<bool>& keep, bool realizable) {

@@ -92,6 +92,8 @@ public:
     // Of those, the ones answered by attraction to a superset's winning region.
     [[nodiscard]] uint32_t attraction_proofs() const { return attraction_proofs_; }
     [[nodiscard]] uint32_t arena_builds() const { return arena_builds_; }
+    // Of the checks, the ones a win keeping one reply per move decided (SolveOptions::one_reply_first).
+    [[nodiscard]] uint32_t one_reply_wins() const { return one_reply_wins_; }
     [[nodiscard]] const std::vector<GuaranteeRef>& groups() const { return groups_; }
     // `keep` with the idle safeties (explain/idle_guarantees.h) kept: what a check solves.
     [[nodiscard]] std::vector<bool> with_idle(std::vector<bool> keep) const;
@@ -114,6 +116,7 @@ private:
     std::vector<std::vector<bool>> realizable_sets_, unrealizable_sets_;
     uint32_t checks_ = 0;
     uint32_t arena_builds_ = 0;
+    uint32_t one_reply_wins_ = 0;
     uint32_t attraction_proofs_ = 0;
     uint32_t critical_answers_ = 0;
     std::vector<bool> critical_;         // per group, set_critical's

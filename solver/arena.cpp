@@ -156,6 +156,7 @@ public:
         const auto sys_trans = pieces(spec, Part::SysTrans);
         if (options.prune_lost_states) lost_ = lost_states(env_trans, sys_trans, a_.env_vars, domains_, kMaxChecks);
         a_.pruned = lost_.applies;
+        a_.one_reply = options.one_reply;
         env_moves_ = MoveProduct(next_slots(a_.env_vars, n_), compile(env_trans, n_), move_domains_);
         const auto sys_next = next_slots(a_.sys_vars, n_);
         sys_moves_ = MoveProduct(sys_next, compile(concat(sys_trans, primed(lost_.kept)), n_), move_domains_);
@@ -329,8 +330,8 @@ private:
                     won_moves_.first(slots);
                     add_edge(intern_state(next));
                 }
-                if (sys_moves_.solve(slots)) {
-                    add_edges(slots, next);
+                if (!(won && a_.one_reply) && sys_moves_.solve(slots)) {
+                    add_replies(slots, next);
                 } else if (!won) {
                     some_move_without_reply_ = true;
                 }
@@ -339,6 +340,17 @@ private:
         }
         ++explored_;
         tick();
+    }
+
+    // The replies of one move that the arena keeps (ArenaOptions::one_reply). Pre: the
+    // move has some reply (sys_moves_ solved).
+    void add_replies(int32_t* slots, const int32_t* next) {
+        if (!a_.one_reply) {
+            add_edges(slots, next);
+            return;
+        }
+        sys_moves_.first(slots);
+        add_edge(intern_state(next));
     }
 
     // The successors of one move: (x', y') for each reply y'.

@@ -35,6 +35,8 @@ struct Arena {
     [[nodiscard]] bool complete() const { return expanded == num_states(); }
     // The build stopped at ArenaOptions::stop_at_states (the states not expanded have no move).
     bool capped = false;
+    // Built with ArenaOptions::one_reply: the system's replies are a choice of one per move.
+    bool one_reply = false;
 
     PodVector<uint64_t> packed;       // codec.words() words per state
     PodVector<uint32_t> move_begin;   // state -> its moves [move_begin[s], move_begin[s+1])
@@ -99,6 +101,10 @@ struct ArenaOptions {
     // state being expanded loses its moves again and the arena is partial, with
     // Arena::capped set. partial_game.h decides the game on such a part when it can.
     uint64_t stop_at_states = 0;
+    // Keep one reply per move (into a won state when there is one, else the first the
+    // enumeration gives): the game where the system's choices are so restricted, in which
+    // only a win of the system is one of the whole game (Arena::one_reply).
+    bool one_reply = false;
 };
 
 // The variables whose current value no transition or goal of `spec` reads.

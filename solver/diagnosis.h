@@ -20,7 +20,8 @@ std::string_view failure_name(Failure f);  // "none", "deadlock", "livelock"
 struct Diagnosis {
     bool realizable = false;
     bool vacuous = false;          // realizable only because the environment cannot keep its assumptions
-    bool vacuity_unknown = false;  // decided on a part of the arena that cannot tell (partial_game.h)
+    bool vacuity_unknown = false;  // decided where that cannot be told: on a part (partial_game.h), or
+                                   // keeping one reply per move (SolveOptions::one_reply_first)
     bool unsatisfiable = false;    // the robot fails whatever the environment does
     Failure failure = Failure::None;
     std::optional<uint32_t> culprit_goal;     // index in SysGoals: the first goal whose addition fails

@@ -58,6 +58,14 @@ bool same_classification(const Diagnosis& a, const Diagnosis& b) {
 
 }  // namespace
 
+bool system_wins_on_part(Arena& a, InitSemantics init, const ResourceBudget& budget, PartialVerdict& v) {
+    budget.need(0, uint64_t{a.num_states() - a.expanded} * 12, [&] { return "before solving on the part built"; });
+    const uint32_t built = lose_unexpanded(a);
+    const bool wins = solve_on(a, init, budget, v).realizable;
+    win_unexpanded(a, built);
+    return wins;
+}
+
 std::optional<PartialVerdict> decide_on_part(const Gr1Spec& spec, Arena& a, InitSemantics init, bool diagnose_it,
                                              const ResourceBudget& budget) {
     GR1X_ASSERT(!a.complete());

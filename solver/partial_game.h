@@ -33,4 +33,9 @@ struct PartialVerdict {
 std::optional<PartialVerdict> decide_on_part(const Gr1Spec& spec, Arena& a, InitSemantics init, bool diagnose,
                                              const ResourceBudget& budget);
 
+// Does the system win on `a` (a part, or a whole arena) with the states not expanded
+// counted as lost? Then it wins the whole game. The fixpoints' figures are added to `v`;
+// `a` is the same when it returns (not when a limit of `budget` throws).
+bool system_wins_on_part(Arena& a, InitSemantics init, const ResourceBudget& budget, PartialVerdict& v);
+
 }  // namespace gr1x

@@ -106,6 +106,44 @@ bool decided_on_part(const Gr1Spec& spec, Arena& arena, InitSemantics init, cons
     return true;
 }
 
+// What a win where the system keeps one reply per move says (SolveOptions::one_reply_first).
+Diagnosis one_reply_diagnosis() {
+    Diagnosis d;
+    d.realizable = true;
+    d.vacuity_unknown = true;
+    d.summary =
+        "Realizable: a controller exists (found where the robot keeps one reply per move, which cannot tell "
+        "whether it could also win by forcing the environment to break its assumptions).";
+    return d;
+}
+
+// SolveOptions::one_reply_first: the system's win on the game where it keeps one reply
+// per move, into `result` (the whole answer then); false when it does not win there.
+bool decided_with_one_reply(const Gr1Spec& spec, ArenaOptions ao, InitSemantics init, const SolveOptions& options,
+                            ResourceBudget& budget, SolveResult& result) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ao.one_reply = true;
+    ao.stop_at_forced_deadlock.reset();  // a deadlock there may be one of the choice alone
+    ao.stop_at_states = budget.limits().max_states;
+    Arena arena = build_arena(spec, ao, budget);
+    ++result.stats.arena_builds;
+    result.stats.arena_seconds = seconds_since(t0);
+    const auto t1 = std::chrono::steady_clock::now();
+    PartialVerdict v;
+    const bool wins = system_wins_on_part(arena, init, budget, v);
+    budget.release(arena.bytes());
+    if (!wins) return false;
+    record_arena(result, arena);
+    result.stats.decided_with_one_reply = true;
+    result.realizable = true;
+    result.stats.fixpoint_iterations = v.fixpoint_iterations;
+    result.stats.attractor_passes = v.attractor_passes;
+    result.stats.fixpoint_seconds = seconds_since(t1);
+    result.counts.reachable = arena.num_states();
+    if (options.diagnose) result.diagnosis = one_reply_diagnosis();
+    return true;
+}
+
 }  // namespace
 
 ResourceLimits limits_of(const SolveOptions& options) {
@@ -136,6 +174,8 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const Resour
     const bool on_part = verdict_only || (counterstrategy_only && options.counterstrategy_on_part);
     uint64_t cap = on_part && options.decide_on_part ? max_states : 0;
     if (on_part && options.grow_from_states > 0) cap = std::min(options.grow_from_states, max_states);
+    if (options.one_reply_first && verdict_only && decided_with_one_reply(spec, ao, init, options, budget, result))
+        return result;
     Arena arena;
     for (;;) {
         ao.stop_at_states = cap;

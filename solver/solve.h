@@ -66,6 +66,10 @@ struct SolveOptions {
     // the whole arena at once). Where no part decides, the earlier builds cost a third to 1.3
     // times the last.
     uint64_t grow_from_states = 0;
+    // Verdict only: first solve the game where the system keeps one reply per move
+    // (ArenaOptions::one_reply), up to max_states states with the others counted as lost;
+    // a win there is the answer (its vacuity unknown), otherwise the usual solve follows.
+    bool one_reply_first = false;
     std::function<void(const Progress&)> progress;  // called about once a second, may be empty
     // Hand the arena back in SolveResult::arena (for analyses on the same game graph).
     bool keep_arena = false;
@@ -84,11 +88,12 @@ struct SolveCounts {
 
 struct SolveStats {
     uint64_t states = 0;
-    uint32_t dropped_variables = 0;   // left out of the state (SolveOptions::drop_unread_variables)
-    bool lost_states_pruned = false;  // SolveOptions::prune_lost_states applied
-    uint64_t expanded_states = 0;     // < states: stopped at a forced deadlock, or decided on a part
-    bool decided_on_part = false;     // by partial_game.h, on the states expanded
-    uint32_t arena_builds = 0;        // more than 1 with SolveOptions::grow_from_states
+    uint32_t dropped_variables = 0;       // left out of the state (SolveOptions::drop_unread_variables)
+    bool lost_states_pruned = false;      // SolveOptions::prune_lost_states applied
+    uint64_t expanded_states = 0;         // < states: stopped at a forced deadlock, or decided on a part
+    bool decided_on_part = false;         // by partial_game.h, on the states expanded
+    uint32_t arena_builds = 0;            // more than 1 with grow_from_states or one_reply_first
+    bool decided_with_one_reply = false;  // by SolveOptions::one_reply_first
     uint64_t env_moves = 0;
     uint64_t edges = 0;
     uint64_t arena_bytes = 0;

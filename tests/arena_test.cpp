@@ -231,6 +231,45 @@ TEST(Arena, AStopAtACapOfStatesIsTheWholeArenasBeginning) {
     EXPECT_GT(stopped, kSeeds / 2);
 }
 
+// With ArenaOptions::one_reply every move of the whole arena that has a reply keeps exactly
+// one of them, and nothing else changes: each state is a state of the whole arena with the
+// same moves (inputs in the same order), and each kept edge is one of the whole arena's.
+TEST(Arena, OneReplyKeepsOneOfEachMovesReplies) {
+    uint64_t fewer = 0;
+    for (uint64_t seed = 1; seed <= kSeeds; ++seed) {
+        test::RandomSpecOptions o;
+        o.transition_goals = seed % 2 == 0;
+        const Gr1Spec spec = test::random_spec(seed, o);
+        const Arena whole = build_arena(spec);
+        ArenaOptions one;
+        one.one_reply = true;
+        const Arena a = build_arena(spec, one);
+        ASSERT_TRUE(a.one_reply && a.complete()) << "seed " << seed;
+        std::map<Valuation, uint32_t> index;
+        for (uint32_t w = 0; w < whole.num_states(); ++w) index.emplace(whole.state(w), w);
+        for (uint32_t s = 0; s < a.num_states(); ++s) {
+            const auto it = index.find(a.state(s));
+            ASSERT_NE(it, index.end()) << "seed " << seed;
+            const uint32_t w = it->second;
+            ASSERT_EQ(a.move_begin[s + 1] - a.move_begin[s], whole.move_begin[w + 1] - whole.move_begin[w]);
+            for (uint32_t k = 0; k < a.move_begin[s + 1] - a.move_begin[s]; ++k) {
+                const uint32_t m = a.move_begin[s] + k;
+                const uint32_t mw = whole.move_begin[w] + k;
+                EXPECT_EQ(a.input(a.move_input[m]), whole.input(whole.move_input[mw])) << "seed " << seed;
+                const uint32_t replies = whole.edge_begin[mw + 1] - whole.edge_begin[mw];
+                ASSERT_EQ(a.edge_begin[m + 1] - a.edge_begin[m], std::min(replies, 1U)) << "seed " << seed;
+                if (replies == 0) continue;
+                fewer += replies > 1 ? 1 : 0;
+                bool among = false;
+                for (uint32_t e = whole.edge_begin[mw]; e < whole.edge_begin[mw + 1]; ++e)
+                    among = among || whole.state(whole.edge_target[e]) == a.state(a.edge_target[a.edge_begin[m]]);
+                EXPECT_TRUE(among) << "seed " << seed << ": a reply the whole arena does not have";
+            }
+        }
+    }
+    EXPECT_GT(fewer, kSeeds) << "too few moves with a choice of replies for this test to say much";
+}
+
 TEST(Arena, DropsOnlyTheVariablesReadNowhereInTheCurrentState) {
     const Gr1Spec spec = slugs::parse_structuredslugs(
         "[INPUT]\nx:0...4\nk\n[OUTPUT]\ny:0...9\n[ENV_INIT]\nx = 0\n[ENV_TRANS]\nx' <= 4\n"

@@ -280,6 +280,31 @@ TEST(Cli, APartOfTheGameDecidesOrTheLimitSaysItDoesNot) {
     EXPECT_NE(bad.output.find("expected a whole number (0 to 2^64 - 1), got '1e3'"), std::string::npos) << bad.output;
 }
 
+// check --one-reply-first: the robot's win keeping one reply per move is the answer;
+// where it loses there, the usual solve follows and gives the verdict.
+TEST(Cli, OneReplyFirstDecidesWhereTheFirstReplyWinsAndOtherwiseSolves) {
+    const std::string text = "[INPUT]\na\n[OUTPUT]\ny:0...99\n[SYS_INIT]\ny = 0\n[SYS_TRANS]\n";
+    const std::string free = temp("gr1x_cli_one_reply_free.structuredslugs");
+    std::ofstream(free) << text << "[SYS_LIVENESS]\ny = 0\n";
+    const auto won = gr1x("check -q --json --one-reply-first " + free);
+    ASSERT_EQ(won.exit_code, 10) << won.output;
+    const auto w = nlohmann::json::parse(won.output);
+    EXPECT_EQ(w["stats"]["decided_with_one_reply"], true);
+    EXPECT_EQ(w["stats"]["edges"], 1);  // y' = 0, the first of 100 replies
+    EXPECT_TRUE(w["vacuous"].is_null());
+    const auto stats = gr1x("check -q --stats --one-reply-first " + free);
+    EXPECT_NE(stats.output.find("decided where the robot keeps one reply per move"), std::string::npos) << stats.output;
+    const std::string walk = temp("gr1x_cli_one_reply_walk.structuredslugs");
+    std::ofstream(walk) << text << "y' = y | y' = y + 1\n[SYS_LIVENESS]\ny = 99\n";  // the first reply stays
+    const auto solved = gr1x("check -q --json --one-reply-first " + walk);
+    ASSERT_EQ(solved.exit_code, 10) << solved.output;
+    const auto s = nlohmann::json::parse(solved.output);
+    EXPECT_EQ(s["stats"]["decided_with_one_reply"], false);
+    EXPECT_EQ(s["stats"]["arena_builds"], 2);
+    EXPECT_EQ(s["stats"]["states"], 100);
+    EXPECT_EQ(s["vacuous"], false);
+}
+
 TEST(Cli, BadInputNamesFileAndLineWithExitCode2) {
     const std::string bad = temp("gr1x_cli_bad.structuredslugs");
     std::ofstream(bad) << "[INPUT]\na\n[OUTPUT]\nb\n[SYS_TRANS]\nb' -> nope\n";

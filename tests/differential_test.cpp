@@ -322,6 +322,37 @@ TEST(DifferentialRandom, APartOfTheArenaDecidesOnlyWhatTheWholeSays) {
     expect_agreement(330'000, partial_disagreement, 20);
 }
 
+// What differs between solve() with SolveOptions::one_reply_first and the reference; ""
+// when nothing. Decided with one reply, the spec must be realizable, said so with its
+// vacuity unknown; otherwise the usual solve's answer follows. Also with the state limit
+// at half the reachable states (the states not expanded then count as lost). `decided`:
+// some solve was decided with one reply.
+std::string one_reply_disagreement(const Gr1Spec& spec, const ReferenceResult& ref, InitSemantics init, bool& decided) {
+    SolveOptions options;
+    options.init = init;
+    options.diagnose = true;
+    options.one_reply_first = true;
+    for (const uint64_t cap : {uint64_t{0}, std::max<uint64_t>(ref.counts.reachable / 2, 1)}) {
+        if (cap > 0) options.max_states = cap;
+        const std::string how = cap > 0 ? "at the state limit: " : "";
+        try {
+            const SolveResult r = solve(spec, options);
+            if (r.realizable != ref.realizable(init)) return how + "verdict differs from the reference";
+            if (!r.stats.decided_with_one_reply) continue;
+            decided = true;
+            if (!r.diagnosis->vacuity_unknown || r.diagnosis->vacuous) return how + "vacuity said";
+        } catch (const ResourceLimit&) {
+            if (cap == 0) return "a limit without a state limit";
+        }
+    }
+    return {};
+}
+
+// A win of the robot keeping one reply per move is a win of the whole game.
+TEST(DifferentialRandom, OneReplyWinsOnlyWhereTheWholeGameIsWon) {
+    expect_agreement(340'000, one_reply_disagreement, 500);
+}
+
 // docs/SLUGS.md 2.4's edge-case table, through solve().
 TEST(DifferentialEdgeCases, SlugsTable) {
     const auto ab = [] {

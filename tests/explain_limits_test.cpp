@@ -132,17 +132,35 @@ TEST(ExplainLimits, TheReactiveUnrollingItsSolverAndItsMusAreCounted) {
 TEST(ExplainLimits, TheRealizabilityChecksOfMinimizeAreCounted) {
     // The deadlock variant: in the livelock every member of the core is proved critical on
     // the spec's own arena (solver/critical_guarantees.h), so minimizing it needs no check.
-    const std::string args = "explain --json --minimize " + grid("deadlock");
+    // The usual game only: keeping one reply per move, the realizable checks fit everywhere.
+    const std::string args = "explain --json --minimize --no-one-reply-first " + grid("deadlock");
     const auto runs = scan(args);
     checks_give_up(runs, args, 20);
     same_answer(runs, args);
 }
 
 TEST(ExplainLimits, TheDeadlockExplanationsChecksAreCounted) {
-    const std::string args = "explain --json --fixes 0 " + grid("deadlock");
+    const std::string args = "explain --json --fixes 0 --no-one-reply-first " + grid("deadlock");
     const auto runs = scan(args);
     checks_give_up(runs, args, 20);
     same_answer(runs, args);
+}
+
+// At a --max-memory where the core's checks cannot share one labelled arena, each builds
+// its own, and the realizable one is decided keeping one reply per move (the default):
+// the same core as with the usual game only.
+TEST(ExplainLimits, ChecksOutsideTheSharedArenaFirstKeepOneReply) {
+    const std::string args = "explain --json --stats --minimize --fixes 0 --max-memory 1000000 " + grid("deadlock");
+    const auto one = test::run_command(test::gr1x_binary() + " " + args + " 2>/dev/null", false);
+    const auto usual = test::run_command(test::gr1x_binary() + " " + args + " --no-one-reply-first 2>/dev/null", false);
+    ASSERT_EQ(one.exit_code, 20) << one.output;
+    ASSERT_EQ(usual.exit_code, 20) << usual.output;
+    EXPECT_EQ(answer_of(one.output), answer_of(usual.output));
+    const auto stats = test::run_command(test::gr1x_binary() + " " + args + " 2>&1 >/dev/null", false);
+    EXPECT_NE(stats.output.find(", 1 keeping one reply per move,"), std::string::npos) << stats.output;
+    const auto off =
+        test::run_command(test::gr1x_binary() + " " + args + " --no-one-reply-first 2>&1 >/dev/null", false);
+    EXPECT_NE(off.output.find(", 0 keeping one reply per move,"), std::string::npos) << off.output;
 }
 
 TEST(ExplainLimits, ATimeoutStopsTheDeepeningUnrolling) {

@@ -94,6 +94,25 @@ TEST(MinimalCores, DeletionAndQuickXplainReturnMinimalUnrealizableSubsets) {
     EXPECT_GT(several, 3U);
 }
 
+// Checks that first solve the game where the robot keeps one reply per move
+// (SolveOptions::one_reply_first) still give minimal cores, those of the brute force; many
+// of their realizable answers come from that game.
+TEST(MinimalCores, ChecksKeepingOneReplyFirstGiveMinimalCores) {
+    uint32_t wins = 0;
+    SolveOptions one;
+    one.one_reply_first = true;
+    for (const auto& c : unrealizable_cases(150)) {
+        const auto cores = brute_force_cores(c.spec, c.groups);
+        for (const auto method : {MinimizeMethod::Deletion, MinimizeMethod::QuickXplain}) {
+            RealizabilityOracle oracle(c.spec, c.groups, one);
+            const MinimalCore m = minimize_core(oracle, {}, method);
+            EXPECT_TRUE(cores.count(subset_of(c.groups, m.core))) << "not a minimal core";
+            wins += oracle.one_reply_wins();
+        }
+    }
+    EXPECT_GT(wins, 300U) << "too few checks decided keeping one reply for this test to say much";
+}
+
 // Deletion asks nothing about a member known critical (it is in every core): with every
 // member of a minimal core set critical, the same core comes back, each member answered by
 // the critical groups and no check spent on it.
