@@ -19,15 +19,17 @@ std::string_view failure_name(Failure f);  // "none", "deadlock", "livelock"
 
 struct Diagnosis {
     bool realizable = false;
-    bool vacuous = false;          // realizable only because the environment cannot keep its assumptions
-    bool vacuity_unknown = false;  // decided where that cannot be told: on a part (partial_game.h), or
-                                   // keeping one reply per move (SolveOptions::one_reply_first)
-    bool unsatisfiable = false;    // the robot fails whatever the environment does
+    bool vacuous = false;  // realizable only because the environment cannot keep its assumptions
+    // Decided where vacuity cannot be told: on a part (partial_game.h), or keeping one reply
+    // per move (SolveOptions::one_reply_first).
+    bool vacuity_unknown = false;
+    bool unsatisfiable = false;  // the robot fails whatever the environment does
     Failure failure = Failure::None;
-    std::optional<uint32_t> culprit_goal;     // index in SysGoals: the first goal whose addition fails
-    std::vector<uint32_t> unreachable_goals;  // system goals that hold on no reachable move (whole unpruned arenas only)
-    std::vector<std::string> findings;        // LTLMoP's analysis messages
-    std::string summary;                      // one or two sentences a robotics student understands
+    std::optional<uint32_t> culprit_goal;  // index in SysGoals: the first goal whose addition fails
+    std::vector<uint32_t>
+        unreachable_goals;              // system goals that hold on no reachable move (whole unpruned arenas only)
+    std::vector<std::string> findings;  // LTLMoP's analysis messages
+    std::string summary;                // one or two sentences a robotics student understands
 };
 
 // Can both players together, from the initial condition (under `init`), meet every goal
