@@ -25,11 +25,10 @@ struct Diagnosis {
     bool vacuity_unknown = false;
     bool unsatisfiable = false;  // the robot fails whatever the environment does
     Failure failure = Failure::None;
-    std::optional<uint32_t> culprit_goal;  // index in SysGoals: the first goal whose addition fails
-    std::vector<uint32_t>
-        unreachable_goals;              // system goals that hold on no reachable move (whole unpruned arenas only)
-    std::vector<std::string> findings;  // LTLMoP's analysis messages
-    std::string summary;                // one or two sentences a robotics student understands
+    std::optional<uint32_t> culprit_goal;     // index in SysGoals: the first goal whose addition fails
+    std::vector<uint32_t> unreachable_goals;  // system goals on no reachable move (whole unpruned arenas)
+    std::vector<std::string> findings;        // LTLMoP's analysis messages
+    std::string summary;                      // one or two sentences a robotics student understands
 };
 
 // Can both players together, from the initial condition (under `init`), meet every goal
