@@ -174,11 +174,16 @@ void check_arena(const Gr1Spec& spec, const Arena& a, uint64_t seed) {
     EXPECT_EQ(queue.size(), n) << "seed " << seed << ": unreachable states";
 }
 
+// The random spec of `seed`, with goals on transitions for even seeds.
+Gr1Spec random_spec_of(uint64_t seed) {
+    test::RandomSpecOptions o;
+    o.transition_goals = seed % 2 == 0;
+    return test::random_spec(seed, o);
+}
+
 TEST(Arena, EqualsBruteForceOnRandomSpecs) {
     for (uint64_t seed = 1; seed <= kSeeds; ++seed) {
-        test::RandomSpecOptions o;
-        o.transition_goals = seed % 2 == 0;
-        const Gr1Spec spec = test::random_spec(seed, o);
+        const Gr1Spec spec = random_spec_of(seed);
         check_arena(spec, build_arena(spec), seed);
         ArenaOptions drop;
         drop.drop_unread_variables = true;
@@ -213,9 +218,7 @@ void expect_prefix(const Arena& part, const Arena& whole, uint64_t seed) {
 TEST(Arena, AStopAtACapOfStatesIsTheWholeArenasBeginning) {
     uint64_t stopped = 0;
     for (uint64_t seed = 1; seed <= kSeeds; ++seed) {
-        test::RandomSpecOptions o;
-        o.transition_goals = seed % 2 == 0;
-        const Gr1Spec spec = test::random_spec(seed, o);
+        const Gr1Spec spec = random_spec_of(seed);
         const Arena whole = build_arena(spec);
         const uint64_t starts = whole.init_group_states.size();
         for (const uint64_t cap : {starts + 1, (starts + whole.num_states()) / 2}) {
@@ -237,9 +240,7 @@ TEST(Arena, AStopAtACapOfStatesIsTheWholeArenasBeginning) {
 TEST(Arena, OneReplyKeepsOneOfEachMovesReplies) {
     uint64_t fewer = 0;
     for (uint64_t seed = 1; seed <= kSeeds; ++seed) {
-        test::RandomSpecOptions o;
-        o.transition_goals = seed % 2 == 0;
-        const Gr1Spec spec = test::random_spec(seed, o);
+        const Gr1Spec spec = random_spec_of(seed);
         const Arena whole = build_arena(spec);
         ArenaOptions one;
         one.one_reply = true;

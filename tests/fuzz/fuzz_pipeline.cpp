@@ -1,7 +1,7 @@
 // libFuzzer target: the whole pipeline on tiny specs. A structuredslugs text is read, solved
-// with small limits, and explained (or its controller model-checked); every strategy and
-// counterstrategy gr1x produces must pass gr1x's own checker, and an explanation's core must
-// be verified.
+// with small limits (also first keeping one reply per move, for the same verdict), and
+// explained (or its controller model-checked); every strategy and counterstrategy gr1x
+// produces must pass gr1x's own checker, and an explanation's core must be verified.
 #include <cstdlib>
 
 #include "explain/explanation.h"
@@ -31,6 +31,13 @@ void run(const Gr1Spec& spec) {
     solve.strategy = true;
     solve.counterstrategy = true;
     const SolveResult r = gr1x::solve(spec, solve);
+    // The verdict alone, first keeping one reply per move: the same verdict.
+    SolveOptions one;
+    one.max_states = solve.max_states;
+    one.max_memory_bytes = solve.max_memory_bytes;
+    one.diagnose = true;
+    one.one_reply_first = true;
+    check(gr1x::solve(spec, one).realizable == r.realizable);
     if (r.realizable) {
         check(r.strategy.has_value() && verify_strategy(spec, *r.strategy, spec.init).ok);
         return;
