@@ -120,9 +120,9 @@ Command add_check(CLI::App& app) {
                   "stop building the game as soon as the environment can force a deadlock from the start "
                   "on the part built (decides such specs early; costs up to about 1.6x on others)");
     add_grow_option(*cmd, c->grow_from);
-    cmd->add_flag("--one-reply-first", c->one_reply_first,
+    cmd->add_flag("--one-reply-first,!--no-one-reply-first", c->one_reply_first,
                   "first solve the game where the robot keeps one reply per move (a win there is a controller "
-                  "of the whole game; otherwise the usual solve follows)");
+                  "of the whole game; otherwise the usual solve follows); --no-one-reply-first: not (the default)");
     return {cmd, [o, c] { return run_check(*o, *c); }};
 }
 

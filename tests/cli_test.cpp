@@ -292,6 +292,9 @@ TEST(Cli, OneReplyFirstDecidesWhereTheFirstReplyWinsAndOtherwiseSolves) {
     EXPECT_EQ(w["stats"]["decided_with_one_reply"], true);
     EXPECT_EQ(w["stats"]["edges"], 1);  // y' = 0, the first of 100 replies
     EXPECT_TRUE(w["vacuous"].is_null());
+    const auto usual = gr1x("check -q --json --one-reply-first --no-one-reply-first " + free);
+    ASSERT_EQ(usual.exit_code, 10) << usual.output;
+    EXPECT_EQ(nlohmann::json::parse(usual.output)["stats"]["decided_with_one_reply"], false);
     const auto stats = gr1x("check -q --stats --one-reply-first " + free);
     EXPECT_NE(stats.output.find("decided where the robot keeps one reply per move"), std::string::npos) << stats.output;
     const std::string walk = temp("gr1x_cli_one_reply_walk.structuredslugs");
