@@ -269,8 +269,7 @@ private:
     // lost: LostStates), if any: it stands for the others in the initial condition.
     void add_one_initial_state(std::vector<MoveProduct>& products, int32_t* values) {
         for (auto& p : products) {
-            if (!p.solve(values)) continue;
-            p.first(values);
+            if (!p.solve_first(values)) continue;
             a_.init_group_states.push_back(intern_state(values));
             return;
         }
@@ -325,16 +324,10 @@ private:
                 a_.edge_begin.push_back(static_cast<uint32_t>(a_.edge_target.size()));
                 // One reply into a won state stands for the others; the replies into kept
                 // states stay, for the paths both players take together (diagnosis.h).
-                const bool won = !lost_.won.empty() && won_moves_.solve(slots);
-                if (won) {
-                    won_moves_.first(slots);
-                    add_edge(intern_state(next));
-                }
-                if (!(won && a_.one_reply) && sys_moves_.solve(slots)) {
-                    add_replies(slots, next);
-                } else if (!won) {
-                    some_move_without_reply_ = true;
-                }
+                const bool won = !lost_.won.empty() && won_moves_.solve_first(slots);
+                if (won) add_edge(intern_state(next));
+                const bool replied = (won && a_.one_reply) || add_replies(slots, next);
+                if (!won && !replied) some_move_without_reply_ = true;
                 tick();
             });
         }
@@ -342,15 +335,17 @@ private:
         tick();
     }
 
-    // The replies of one move that the arena keeps (ArenaOptions::one_reply). Pre: the
-    // move has some reply (sys_moves_ solved).
-    void add_replies(int32_t* slots, const int32_t* next) {
-        if (!a_.one_reply) {
-            add_edges(slots, next);
-            return;
+    // The replies of one move that the arena keeps (ArenaOptions::one_reply); false when
+    // it has none.
+    bool add_replies(int32_t* slots, const int32_t* next) {
+        if (a_.one_reply) {
+            if (!sys_moves_.solve_first(slots)) return false;
+            add_edge(intern_state(next));
+            return true;
         }
-        sys_moves_.first(slots);
-        add_edge(intern_state(next));
+        if (!sys_moves_.solve(slots)) return false;
+        add_edges(slots, next);
+        return true;
     }
 
     // The successors of one move: (x', y') for each reply y'.

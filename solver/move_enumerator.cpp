@@ -59,7 +59,7 @@ MoveEnumerator::MoveEnumerator(std::vector<uint32_t> assign, std::vector<Compile
         key_shift_.push_back(bits);
         bits += width(domains[s]);
     }
-    cacheable_ = bits <= 64;
+    cacheable_ = first_cacheable_ = bits <= 64;
     key_bits_ = bits;
 }
 
@@ -129,6 +129,7 @@ uint32_t MoveEnumerator::search(uint32_t level, int32_t* slots, PodVector<int32_
             if (v < d.lo || v > d.hi) continue;
             slots[assign_[level]] = v;
             found += search(level + 1, slots, out);
+            if (found != 0 && stop_at_first_) return found;
         }
         return found;
     }
@@ -137,7 +138,16 @@ uint32_t MoveEnumerator::search(uint32_t level, int32_t* slots, PodVector<int32_
         if (narrowed_[level] && !only.contains(static_cast<int32_t>(v))) continue;
         slots[assign_[level]] = static_cast<int32_t>(v);
         found += search(level + 1, slots, out);
+        if (found != 0 && stop_at_first_) return found;
     }
+    return found;
+}
+
+uint32_t MoveEnumerator::search_from(int32_t* slots, PodVector<int32_t>& out, bool stop_at_first) {
+    stop_at_first_ = stop_at_first;  // set on every call: a poll may have thrown out of the last
+    if (!specialise(slots)) return 0;
+    const uint32_t found = search(0, slots, out);
+    GR1X_ASSERT(!stop_at_first || found <= 1);
     return found;
 }
 
@@ -160,7 +170,7 @@ MoveEnumerator::Solutions MoveEnumerator::solutions(int32_t* slots) {
         uint32_t& at = direct_[k];
         if (at == 0) {
             const auto offset = static_cast<uint32_t>(pool_.size());
-            const uint32_t count = specialise(slots) ? search(0, slots, pool_) : 0;
+            const uint32_t count = search_from(slots, pool_, false);
             entries_.push_back(CacheEntry{offset, count, static_cast<uint32_t>(entries_.size() + 1)});
             at = static_cast<uint32_t>(entries_.size());
         }
@@ -169,7 +179,7 @@ MoveEnumerator::Solutions MoveEnumerator::solutions(int32_t* slots) {
     }
     if (!cacheable_) {
         scratch_.clear();
-        const uint32_t count = specialise(slots) ? search(0, slots, scratch_) : 0;
+        const uint32_t count = search_from(slots, scratch_, false);
         return {scratch_.data(), count, width};
     }
     const uint64_t k = key(slots);
@@ -185,11 +195,38 @@ MoveEnumerator::Solutions MoveEnumerator::solutions(int32_t* slots) {
     }
     if (it == cache_.end()) {
         const auto offset = static_cast<uint32_t>(pool_.size());
-        const uint32_t count = specialise(slots) ? search(0, slots, pool_) : 0;
+        const uint32_t count = search_from(slots, pool_, false);
         const auto id = static_cast<uint32_t>(cache_.size() + 1);
         it = cache_.emplace(k, CacheEntry{offset, count, id}).first;
     }
     return {pool_.data() + it->second.offset, it->second.count, width, it->second.id};
+}
+
+const int32_t* MoveEnumerator::first(int32_t* slots) {
+    if (!direct_.empty() || (cacheable_ && key_bits_ <= kDirectBits)) {  // whole lists, by a table
+        const Solutions s = solutions(slots);
+        return s.count == 0 ? nullptr : s[0];
+    }
+    if (!first_cacheable_) {
+        scratch_.clear();
+        return search_from(slots, scratch_, true) == 0 ? nullptr : scratch_.data();
+    }
+    const uint64_t k = key(slots);
+    auto it = first_cache_.find(k);
+    ++first_lookups_;
+    if (it != first_cache_.end()) ++first_hits_;
+    if (first_lookups_ == kProbe && first_hits_ * 2 < first_lookups_) {  // as in solutions()
+        first_cacheable_ = false;
+        first_cache_ = {};
+        first_pool_ = {};
+        return first(slots);
+    }
+    if (it == first_cache_.end()) {
+        const auto offset = static_cast<uint32_t>(first_pool_.size());
+        const bool found = search_from(slots, first_pool_, true) != 0;
+        it = first_cache_.emplace(k, found ? offset : kNoSolution).first;
+    }
+    return it->second == kNoSolution ? nullptr : first_pool_.data() + it->second;
 }
 
 }  // namespace gr1x

@@ -51,19 +51,26 @@ public:
     // The solutions for the current values of the input slots in `slots`. Valid until the
     // next call. The assigned slots of `slots` are overwritten (scratch).
     Solutions solutions(int32_t* slots);
+    // The first solution that solutions() would list, found by a search that stops there
+    // (the others are not listed): assign().size() values, or nullptr when there is none.
+    // Valid until the next call; the assigned slots of `slots` are scratch.
+    const int32_t* first(int32_t* slots);
     [[nodiscard]] const std::vector<uint32_t>& assign() const { return assign_; }
     // The slots read but not assigned (the projection that keys the cache), sorted.
     [[nodiscard]] const std::vector<uint32_t>& key_slots() const { return key_slots_; }
     [[nodiscard]] uint64_t cache_bytes() const {
         return pool_.bytes() + scratch_.bytes() + cache_.size() * 40 + direct_.capacity() * 4 +
-               entries_.capacity() * 12;
+               entries_.capacity() * 12 + first_pool_.bytes() + first_cache_.size() * 32;
     }
     // Called about every 4096 search steps and solutions, so that a caller can stop a long
     // search (it throws): limits are checked inside one enumeration, not only between them.
     void set_poll(std::function<void()> poll) { poll_ = std::move(poll); }
 
 private:
+    // Appends the solutions below `level` to `out` (only the first when stop_at_first_).
     uint32_t search(uint32_t level, int32_t* slots, PodVector<int32_t>& out);
+    // The number of solutions appended to `out`: all, or at most one (first()).
+    uint32_t search_from(int32_t* slots, PodVector<int32_t>& out, bool stop_at_first);
     void step() {
         if ((++steps_ & 0xfff) == 0 && poll_) poll_();
     }
@@ -96,6 +103,7 @@ private:
     static constexpr uint64_t kProbe = 1U << 16;  // lookups before the hit rate is judged
     uint64_t lookups_ = 0;
     uint64_t hits_ = 0;
+    bool stop_at_first_ = false;
     struct CacheEntry {
         uint32_t offset;  // in pool_
         uint32_t count;
@@ -111,6 +119,14 @@ private:
     std::vector<CacheEntry> entries_;
     PodVector<int32_t> pool_;
     PodVector<int32_t> scratch_;
+    // first() on projections of more than kDirectBits bits: the first solution's offset in
+    // first_pool_ by key (kNoSolution: none), judged by its own hit rate like cache_.
+    static constexpr uint32_t kNoSolution = UINT32_MAX;
+    std::unordered_map<uint64_t, uint32_t> first_cache_;
+    PodVector<int32_t> first_pool_;
+    bool first_cacheable_ = true;
+    uint64_t first_lookups_ = 0;
+    uint64_t first_hits_ = 0;
     std::function<void()> poll_;
     uint64_t steps_ = 0;
 };

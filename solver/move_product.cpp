@@ -101,6 +101,23 @@ void MoveProduct::first(int32_t* slots) const {
         for (uint32_t w = 0; w < f.width; ++w) slots[f.slots[w]] = f.data == nullptr ? f.domain.lo : f.data[w];
 }
 
+bool MoveProduct::solve_first(int32_t* slots) {
+    factors_.clear();
+    solved_ = false;
+    if (has_condition_ && parts_.back().solutions(slots).count == 0) return false;
+    const size_t constrained = parts_.size() - (has_condition_ ? 1 : 0);
+    for (size_t p = 0; p < constrained; ++p) {
+        const int32_t* row = parts_[p].first(slots);
+        if (row == nullptr) return false;
+        // The parts assign disjoint slots, and none reads another's: the later searches
+        // leave this row in place.
+        const auto& assign = parts_[p].assign();
+        for (size_t w = 0; w < assign.size(); ++w) slots[assign[w]] = row[w];
+    }
+    for (size_t f = 0; f < free_.size(); ++f) slots[free_[f]] = free_domains_[f].lo;
+    return true;
+}
+
 uint64_t MoveProduct::count() const {
     if (!solved_) return 0;
     uint64_t n = 1;

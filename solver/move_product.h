@@ -51,6 +51,10 @@ public:
     }
     // Sets the assigned slots of `slots` to one solution of the last solve() (which succeeded).
     void first(int32_t* slots) const;
+    // Sets the assigned slots of `slots` to the solution that solve() then first() would
+    // give, searching each part only up to its first solution; false when there is none.
+    // Forgets the last solve() (for_each visits nothing until the next).
+    bool solve_first(int32_t* slots);
 
     // A key linear in the assigned slots: key[word] += (value - lo) * mult for each term
     // (a mixed-radix number, or bit fields packed by StateCodec). A slot without a term

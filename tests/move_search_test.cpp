@@ -81,6 +81,29 @@ std::set<Tuple> visited(MoveProduct& p, const std::vector<uint32_t>& assign, std
     return out;
 }
 
+// The first solution, searched alone, is the one that the whole list and the product's
+// visit give first (or none when they give none).
+void expect_first_is_listed_first(MoveEnumerator& one, MoveProduct& product, const std::vector<uint32_t>& assign,
+                                  const std::vector<int32_t>& values, const MoveEnumerator::Solutions& sol) {
+    const Tuple listed_first = sol.count == 0 ? Tuple{} : Tuple(sol[0], sol[0] + sol.width);
+    std::vector<int32_t> scratch = values;
+    const int32_t* row = one.first(scratch.data());
+    EXPECT_EQ(row == nullptr ? Tuple{} : Tuple(row, row + assign.size()), listed_first);
+    Tuple visited_first;
+    std::vector<int32_t> v = values;
+    if (product.solve(v.data())) {
+        product.first(v.data());
+        for (const uint32_t s : assign) visited_first.push_back(v[s]);
+    }
+    std::vector<int32_t> w = values;
+    Tuple solved_first;
+    const bool solved = product.solve_first(w.data());
+    if (solved)
+        for (const uint32_t s : assign) solved_first.push_back(w[s]);
+    EXPECT_EQ(solved, sol.count != 0);
+    EXPECT_EQ(solved_first, visited_first);
+}
+
 // The system's replies of random specs: every (state, input) of the domains.
 TEST(MoveSearch, RepliesEqualBruteForceOnRandomSpecs) {
     uint64_t checked = 0;
@@ -101,6 +124,7 @@ TEST(MoveSearch, RepliesEqualBruteForceOnRandomSpecs) {
             const auto got = listed(sol);
             EXPECT_EQ(got, expected) << "seed " << seed;
             EXPECT_EQ(visited(product, assign, values), expected) << "seed " << seed;
+            expect_first_is_listed_first(one, product, assign, values, sol);
             if (sol.id != 0) {  // a cached list: the same id always names the same list
                 const auto [it, first] = by_id.try_emplace(sol.id, got);
                 if (!first) {
@@ -252,6 +276,35 @@ TEST(MoveSearch, ACacheThatNeverHitsSwitchesOffAndStaysCorrect) {
         p.for_each_key(&base, [&](const uint64_t* key) { keys.push_back(*key); });
         ASSERT_EQ(keys, std::vector<uint64_t>{1 + 10 * static_cast<uint64_t>(k)}) << k;
     }
+}
+
+// On a projection wider than 16 bits, first() keeps first solutions by key while they
+// repeat and searches each anew once they do not: either way it gives the list's first.
+TEST(MoveSearch, TheFirstSolutionAloneIsTheListsFirstCachedOrNot) {
+    const Gr1Spec spec = slugs::parse_structuredslugs(
+        "[INPUT]\nx:0...99999\n[OUTPUT]\ny:0...40\nz:0...40\n[SYS_TRANS]\ny' + z' = x'\n", "sum.structuredslugs");
+    const auto conjuncts = compile_part(spec, Part::SysTrans);
+    const auto d = slot_domains(spec);
+    MoveEnumerator lists({4, 5}, conjuncts, d);
+    MoveEnumerator distinct({4, 5}, conjuncts, d);
+    MoveEnumerator repeated({4, 5}, conjuncts, d);
+    std::vector<int32_t> values(6, 0);
+    uint32_t with_solution = 0;
+    auto expect_first = [&](MoveEnumerator& e, int32_t x) {
+        values[3] = x;
+        const auto s = lists.solutions(values.data());
+        const int32_t* row = e.first(values.data());
+        ASSERT_EQ(row == nullptr, s.count == 0) << x;
+        if (row == nullptr) return;
+        ASSERT_EQ(row[0], s[0][0]) << x;
+        ASSERT_EQ(row[1], s[0][1]) << x;
+        ASSERT_EQ(row[0] + row[1], x);
+        ++with_solution;
+    };
+    for (int32_t x = 0; x < 70'000; ++x) expect_first(distinct, x);
+    for (int round = 0; round < 400; ++round)
+        for (int32_t x = 0; x < 200; ++x) expect_first(repeated, x);
+    EXPECT_EQ(with_solution, 81U + 400U * 81U);
 }
 
 // A projection of at most 16 bits is cached in a hash map first and moved to a table by key
