@@ -31,9 +31,10 @@ TEST(PodVector, GrowsPastTheMappedSizeKeepingEveryValue) {
     ASSERT_EQ(v.size(), reference.size());
     EXPECT_TRUE(std::equal(v.begin(), v.end(), reference.begin()));
     EXPECT_GE(v.capacity(), v.size());
-    // Only the written pages count.
+    // Only the written pages count, and the rest of the last huge page they reach.
     EXPECT_GE(v.bytes(), v.size() * 4);
-    EXPECT_LE(v.bytes(), v.size() * 4 + 4096);
+    EXPECT_LE(v.bytes(), v.size() * 4 + 4096 + (size_t{2} << 20));
+    EXPECT_LE(v.bytes(), (v.capacity() * 4 + 4095) / 4096 * 4096);
     const PodVector<uint32_t> copy = v;
     EXPECT_TRUE(copy == v);
     v.shrink_to_fit();
