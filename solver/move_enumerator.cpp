@@ -184,10 +184,7 @@ MoveEnumerator::Solutions MoveEnumerator::solutions(int32_t* slots) {
     }
     const uint64_t k = key(slots);
     auto it = cache_.find(k);
-    ++lookups_;
-    if (it != cache_.end()) ++hits_;
-    if (lookups_ == kProbe && hits_ * 2 < lookups_ && key_bits_ > kDirectBits) {
-        // The projection hardly repeats: caching costs more than it saves.
+    if (hit_rate_.poor_after(it != cache_.end()) && key_bits_ > kDirectBits) {
         cacheable_ = false;
         cache_ = {};
         pool_ = {};
@@ -213,9 +210,7 @@ const int32_t* MoveEnumerator::first(int32_t* slots) {
     }
     const uint64_t k = key(slots);
     auto it = first_cache_.find(k);
-    ++first_lookups_;
-    if (it != first_cache_.end()) ++first_hits_;
-    if (first_lookups_ == kProbe && first_hits_ * 2 < first_lookups_) {  // as in solutions()
+    if (first_hit_rate_.poor_after(it != first_cache_.end())) {
         first_cacheable_ = false;
         first_cache_ = {};
         first_pool_ = {};

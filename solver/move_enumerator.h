@@ -101,8 +101,18 @@ private:
     std::vector<uint32_t> key_shift_;
     bool cacheable_ = true;
     static constexpr uint64_t kProbe = 1U << 16;  // lookups before the hit rate is judged
-    uint64_t lookups_ = 0;
-    uint64_t hits_ = 0;
+    // A cache's hit rate, judged once.
+    struct HitRate {
+        uint64_t lookups = 0;
+        uint64_t hits = 0;
+        // Counts one lookup; true at the kProbe-th when fewer than half of them hit (the
+        // projection hardly repeats: caching costs more than it saves).
+        bool poor_after(bool hit) {
+            hits += hit ? 1 : 0;
+            return ++lookups == kProbe && hits * 2 < lookups;
+        }
+    };
+    HitRate hit_rate_;
     bool stop_at_first_ = false;
     struct CacheEntry {
         uint32_t offset;  // in pool_
@@ -125,8 +135,7 @@ private:
     std::unordered_map<uint64_t, uint32_t> first_cache_;
     PodVector<int32_t> first_pool_;
     bool first_cacheable_ = true;
-    uint64_t first_lookups_ = 0;
-    uint64_t first_hits_ = 0;
+    HitRate first_hit_rate_;
     std::function<void()> poll_;
     uint64_t steps_ = 0;
 };
