@@ -2,7 +2,7 @@
 // arena's edges and moves). Unlike std::vector it grows in place: a large buffer is its
 // own memory mapping and grows with mremap, so that growing neither copies the values nor
 // holds the old and the new buffer at once (what --max-memory counts is what is mapped),
-// and new pages are zero without being written.
+// and new pages are zero without being written; such a buffer asks for huge pages.
 #pragma once
 
 #include <sys/mman.h>
@@ -138,7 +138,7 @@ private:
 
     // Buffers of at least this many bytes are memory mappings of their own, which the
     // kernel may back with huge pages (fewer page faults and TLB misses on the arena's
-    // arrays: moving obstacle 12 x 12, 175,517 faults and 3.0 s -> 42,024 and 2.2 s).
+    // arrays; docs/PERFORMANCE.md says how many).
     static constexpr size_t kMapped = size_t{1} << 20;
     static constexpr uint64_t kHugePage = uint64_t{1} << 21;
 
