@@ -191,6 +191,7 @@ public:
             } catch (const CapReached&) {
                 undo_expansion(first);
                 a_.capped = true;
+                a_.capped_by_memory = memory_cap_reached_;
                 break;
             }
             if (!watch_) continue;
@@ -430,7 +431,12 @@ private:
     }
 
     void check_limits() {
-        budget_.check(working_bytes(), [this] { return how_far(); });
+        const uint64_t working = working_bytes();
+        if (capping_ && options_.stop_at_bytes > 0 && working > options_.stop_at_bytes) {
+            memory_cap_reached_ = true;
+            throw CapReached{};
+        }
+        budget_.check(working, [this] { return how_far(); });
         if (a_.edge_target.size() > std::numeric_limits<uint32_t>::max() / 2 ||
             a_.move_state.size() > std::numeric_limits<uint32_t>::max() / 2)
             throw ResourceLimit("the arena exceeds 2^31 edges or moves " + how_far());
@@ -546,6 +552,7 @@ private:
     uint64_t explored_ = 0;
     bool some_move_without_reply_ = false;  // a deadlock to force is known
     bool capping_ = false;                  // ArenaOptions::stop_at_states, while states are expanded
+    bool memory_cap_reached_ = false;       // ArenaOptions::stop_at_bytes
     std::optional<ForcedDeadlock> watch_;   // ArenaOptions::stop_at_forced_deadlock, once there is one
     uint64_t ticks_ = 0;
     std::chrono::steady_clock::time_point last_progress_;

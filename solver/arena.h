@@ -33,8 +33,10 @@ struct Arena {
     // and the other states have no move (won by the system: the game is lost all the same).
     uint32_t expanded = 0;
     [[nodiscard]] bool complete() const { return expanded == num_states(); }
-    // The build stopped at ArenaOptions::stop_at_states (the states not expanded have no move).
+    // The build stopped at ArenaOptions::stop_at_states (the states not expanded have no move),
+    // or at stop_at_bytes (capped_by_memory too).
     bool capped = false;
+    bool capped_by_memory = false;
     // Built with ArenaOptions::one_reply: the system's replies are a choice of one per move.
     bool one_reply = false;
 
@@ -101,6 +103,9 @@ struct ArenaOptions {
     // state being expanded loses its moves again and the arena is partial, with
     // Arena::capped set. partial_game.h decides the game on such a part when it can.
     uint64_t stop_at_states = 0;
+    // With stop_at_states: stop the same way once the build's own bytes pass this many (0: no
+    // such cap), so that a part can be decided before --max-memory is reached.
+    uint64_t stop_at_bytes = 0;
     // Keep one reply per move (into a won state when there is one, else the first the
     // enumeration gives): the game where the system's choices are so restricted, in which
     // only a win of the system is one of the whole game (Arena::one_reply).

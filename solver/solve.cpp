@@ -174,6 +174,9 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const Resour
     const bool on_part = verdict_only || (counterstrategy_only && options.counterstrategy_on_part);
     uint64_t cap = on_part && options.decide_on_part ? max_states : 0;
     if (on_part && options.grow_from_states > 0) cap = std::min(options.grow_from_states, max_states);
+    // A part is also tried where the build passes 45 % of the memory left (finishing and
+    // solving it takes most of the rest); when it decides nothing, the build goes on.
+    ao.stop_at_bytes = cap > 0 ? budget.room(0) / 20 * 9 : 0;
     if (options.one_reply_first && verdict_only && decided_with_one_reply(spec, ao, init, options, budget, result))
         return result;
     Arena arena;
@@ -186,6 +189,11 @@ SolveResult solve(const Gr1Spec& spec, const SolveOptions& options, const Resour
         record_arena(result, arena);
         if (decided_on_part(spec, arena, init, options, budget, result)) return result;
         budget.release(arena.bytes());
+        if (arena.capped_by_memory) {  // on to --max-memory, whose message says where it stops
+            ao.stop_at_bytes = 0;
+            arena = Arena{};
+            continue;
+        }
         if (cap >= max_states) {
             budget.check_states(arena.num_states(), [&] {
                 return "while building the arena, after " + std::to_string(arena.expanded) + " of " +

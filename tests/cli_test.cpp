@@ -280,6 +280,33 @@ TEST(Cli, APartOfTheGameDecidesOrTheLimitSaysItDoesNot) {
     EXPECT_NE(bad.output.find("expected a whole number (0 to 2^64 - 1), got '1e3'"), std::string::npos) << bad.output;
 }
 
+// Where the build would pass 45 % of --max-memory, the part built is decided as at
+// --max-states; when it decides nothing, the build goes on to the limit, whose message says
+// where it stopped.
+TEST(Cli, APartOfTheGameWithinTheMemoryLimitDecidesOrTheLimitSaysWhere) {
+    const std::string text =
+        "[INPUT]\na\n[OUTPUT]\ny:0...999999\n[SYS_INIT]\ny = 0\n[SYS_TRANS]\n"
+        "y' = y | y' = y + 1\n[SYS_LIVENESS]\n";
+    const std::string stay = temp("gr1x_cli_memory_stay.structuredslugs");
+    std::ofstream(stay) << text << "y = 0\n";
+    const auto whole = gr1x("check -q --json " + stay);
+    ASSERT_EQ(whole.exit_code, 10) << whole.output;
+    EXPECT_EQ(nlohmann::json::parse(whole.output)["stats"]["states"], 1000000);
+    const auto part = gr1x("check -q --json --max-memory 16M " + stay);
+    ASSERT_EQ(part.exit_code, 10) << part.output;
+    const auto p = nlohmann::json::parse(part.output);
+    EXPECT_EQ(p["stats"]["decided_on_part"], true);
+    EXPECT_EQ(p["stats"]["arena_builds"], 1);
+    EXPECT_LT(p["stats"]["states"], 1000000);
+    EXPECT_LT(p["stats"]["expanded_states"], p["stats"]["states"]);
+    const std::string reach = temp("gr1x_cli_memory_reach.structuredslugs");
+    std::ofstream(reach) << text << "y = 999999\n";
+    EXPECT_EQ(gr1x("check -q " + reach).exit_code, 10);
+    const auto stopped = gr1x("check -q --max-memory 16M " + reach);
+    EXPECT_EQ(stopped.exit_code, 3) << stopped.output;
+    EXPECT_NE(stopped.output.find("beyond --max-memory 16 MiB"), std::string::npos) << stopped.output;
+}
+
 // check --one-reply-first: the robot's win keeping one reply per move is the answer;
 // where it loses there, the usual solve follows and gives the verdict.
 TEST(Cli, OneReplyFirstDecidesWhereTheFirstReplyWinsAndOtherwiseSolves) {
