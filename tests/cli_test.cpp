@@ -240,17 +240,22 @@ TEST(Cli, StopAtDeadlockKeepsTheVerdictAndSaysHowFarItBuilt) {
         << text.output;
 }
 
+// A robot that may step y up by one from 0 to `top`, with the goal y = `goal`, written to
+// the temporary file `name`; returns its path.
+std::string walk_spec(const std::string& name, int top, int goal) {
+    const std::string path = temp(name);
+    std::ofstream(path) << "[INPUT]\na\n[OUTPUT]\ny:0..." << top << "\n[SYS_INIT]\ny = 0\n[SYS_TRANS]\n"
+                        << "y' = y | y' = y + 1\n[SYS_LIVENESS]\ny = " << goal << "\n";
+    return path;
+}
+
 // A part of the game decides: the robot counts y up from 0 at will (100 states), and its
 // goal y = 0 is won by staying. Growing from 1 state, or stopping at 50, the part built
 // decides with the whole game's verdict; whether the robot could win vacuously stays
 // unknown (it can walk to where the part ends). With the goal y = 99 no part without
 // y = 99 decides, and --max-states stops.
 TEST(Cli, APartOfTheGameDecidesOrTheLimitSaysItDoesNot) {
-    const std::string text =
-        "[INPUT]\na\n[OUTPUT]\ny:0...99\n[SYS_INIT]\ny = 0\n[SYS_TRANS]\n"
-        "y' = y | y' = y + 1\n[SYS_LIVENESS]\n";
-    const std::string stay = temp("gr1x_cli_part_stay.structuredslugs");
-    std::ofstream(stay) << text << "y = 0\n";
+    const std::string stay = walk_spec("gr1x_cli_part_stay.structuredslugs", 99, 0);
     const auto whole = gr1x("check -q --json " + stay);
     ASSERT_EQ(whole.exit_code, 10) << whole.output;
     const auto w = nlohmann::json::parse(whole.output);
@@ -269,8 +274,7 @@ TEST(Cli, APartOfTheGameDecidesOrTheLimitSaysItDoesNot) {
         EXPECT_NE(p["summary"].get<std::string>().find("decided on a part of the game"), std::string::npos);
     }
     EXPECT_GT(nlohmann::json::parse(gr1x("check -q --json --grow-from 1 " + stay).output)["stats"]["arena_builds"], 1);
-    const std::string reach = temp("gr1x_cli_part_reach.structuredslugs");
-    std::ofstream(reach) << text << "y = 99\n";
+    const std::string reach = walk_spec("gr1x_cli_part_reach.structuredslugs", 99, 99);
     EXPECT_EQ(gr1x("check -q --grow-from 1 " + reach).exit_code, 10);
     const auto stopped = gr1x("check -q --max-states 50 " + reach);
     EXPECT_EQ(stopped.exit_code, 3) << stopped.output;
@@ -284,11 +288,7 @@ TEST(Cli, APartOfTheGameDecidesOrTheLimitSaysItDoesNot) {
 // --max-states; when it decides nothing, the build goes on to the limit, whose message says
 // where it stopped.
 TEST(Cli, APartOfTheGameWithinTheMemoryLimitDecidesOrTheLimitSaysWhere) {
-    const std::string text =
-        "[INPUT]\na\n[OUTPUT]\ny:0...999999\n[SYS_INIT]\ny = 0\n[SYS_TRANS]\n"
-        "y' = y | y' = y + 1\n[SYS_LIVENESS]\n";
-    const std::string stay = temp("gr1x_cli_memory_stay.structuredslugs");
-    std::ofstream(stay) << text << "y = 0\n";
+    const std::string stay = walk_spec("gr1x_cli_memory_stay.structuredslugs", 999999, 0);
     const auto whole = gr1x("check -q --json " + stay);
     ASSERT_EQ(whole.exit_code, 10) << whole.output;
     EXPECT_EQ(nlohmann::json::parse(whole.output)["stats"]["states"], 1000000);
@@ -299,8 +299,7 @@ TEST(Cli, APartOfTheGameWithinTheMemoryLimitDecidesOrTheLimitSaysWhere) {
     EXPECT_EQ(p["stats"]["arena_builds"], 1);
     EXPECT_LT(p["stats"]["states"], 1000000);
     EXPECT_LT(p["stats"]["expanded_states"], p["stats"]["states"]);
-    const std::string reach = temp("gr1x_cli_memory_reach.structuredslugs");
-    std::ofstream(reach) << text << "y = 999999\n";
+    const std::string reach = walk_spec("gr1x_cli_memory_reach.structuredslugs", 999999, 999999);
     EXPECT_EQ(gr1x("check -q " + reach).exit_code, 10);
     const auto stopped = gr1x("check -q --max-memory 16M " + reach);
     EXPECT_EQ(stopped.exit_code, 3) << stopped.output;
