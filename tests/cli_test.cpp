@@ -323,8 +323,7 @@ TEST(Cli, OneReplyFirstDecidesWhereTheFirstReplyWinsAndOtherwiseSolves) {
     EXPECT_EQ(nlohmann::json::parse(usual.output)["stats"]["decided_with_one_reply"], false);
     const auto stats = gr1x("check -q --stats --one-reply-first " + free);
     EXPECT_NE(stats.output.find("decided where the robot keeps one reply per move"), std::string::npos) << stats.output;
-    const std::string walk = temp("gr1x_cli_one_reply_walk.structuredslugs");
-    std::ofstream(walk) << text << "y' = y | y' = y + 1\n[SYS_LIVENESS]\ny = 99\n";  // the first reply stays
+    const std::string walk = walk_spec("gr1x_cli_one_reply_walk.structuredslugs", 99, 99);  // the first reply stays
     const auto solved = gr1x("check -q --json --one-reply-first " + walk);
     ASSERT_EQ(solved.exit_code, 10) << solved.output;
     const auto s = nlohmann::json::parse(solved.output);
